@@ -1,0 +1,73 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   axisph - axisymmetric SPH for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifndef LMP_AXISPH_KERNEL_H
+#define LMP_AXISPH_KERNEL_H
+
+namespace LAMMPS_NS {
+namespace Axisph {
+
+// 2d cubic B-spline with support 2h (paper eq. 20)
+class CubicSpline2D {
+ public:
+  static constexpr double MY_PI = 3.14159265358979323846;
+
+  void set(double hnew)
+  {
+    h = hnew;
+    hinv = 1.0 / h;
+    norm = 10.0 / (7.0 * MY_PI * h * h);
+    cut = 2.0 * h;
+    cutsq = cut * cut;
+  }
+
+  // kernel value w(r)
+  double value(double r) const
+  {
+    const double nu = r * hinv;
+    if (nu < 1.0) return norm * (1.0 - nu * nu * (1.5 - 0.75 * nu));
+    if (nu < 2.0) {
+      const double s = 2.0 - nu;
+      return 0.25 * norm * s * s * s;
+    }
+    return 0.0;
+  }
+
+  // (dw/dr) / r, finite at r = 0; the kernel gradient is this times the separation vector
+  double dwdr_over_r(double r) const
+  {
+    const double nu = r * hinv;
+    const double c = norm * hinv * hinv;
+    if (nu < 1.0) return c * (-3.0 + 2.25 * nu);
+    if (nu < 2.0) {
+      const double s = 2.0 - nu;
+      return -0.75 * c * s * s / nu;
+    }
+    return 0.0;
+  }
+
+  // value and (dw/dr)/r together
+  void eval(double r, double &w, double &fdr) const
+  {
+    const double nu = r * hinv;
+    const double c = norm * hinv * hinv;
+    if (nu < 1.0) {
+      w = norm * (1.0 - nu * nu * (1.5 - 0.75 * nu));
+      fdr = c * (-3.0 + 2.25 * nu);
+    } else if (nu < 2.0) {
+      const double s = 2.0 - nu;
+      w = 0.25 * norm * s * s * s;
+      fdr = -0.75 * c * s * s / nu;
+    } else {
+      w = fdr = 0.0;
+    }
+  }
+
+  double h = 0.0, hinv = 0.0, norm = 0.0, cut = 0.0, cutsq = 0.0;
+};
+
+}    // namespace Axisph
+}    // namespace LAMMPS_NS
+
+#endif

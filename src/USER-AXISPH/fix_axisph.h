@@ -1,0 +1,64 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   axisph - axisymmetric SPH for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(axisph,FixAxisph);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_AXISPH_H
+#define LMP_FIX_AXISPH_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixAxisph : public Fix {
+ public:
+  FixAxisph(class LAMMPS *, int, char **);
+  ~FixAxisph() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void setup(int) override;
+  void pre_force(int) override;
+  void final_integrate() override;
+  void end_of_step() override;
+  int modify_param(int, char **) override;
+  double compute_vector(int) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
+  // per-atom state owned by this fix, valid for owned and ghost atoms
+  double *density() const;
+  double *temperature() const;
+
+  bool axisymmetric() const { return axisym; }
+  double spacing() const { return dx; }
+
+ private:
+  class PairAxisph *pair;
+  char *id_state;    // ID of the internal fix property/atom holding the state
+  int axisym;        // 1 = axisymmetric (x = r, y = z), 0 = planar
+  double dx;         // lattice spacing, sets the particle area and h
+  double kappa1, kappa2, dtmax;
+  double temp_init;    // temperature given to atoms without one
+  int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp;
+  double tau1, tau2;
+
+  void find_state();
+  void init_state();
+  void check_positions();
+  void check_state();
+  void update_timestep();
+  void sum_energies(double &, double &, double &) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
