@@ -35,28 +35,33 @@ def read_dump(path: Union[str, Path]) -> List[Frame]:
     with open(path) as fh:
         lines = fh.read().splitlines()
     i = 0
+    step, time, box = 0, float("nan"), np.zeros((3, 2))
     while i < len(lines):
-        if not lines[i].startswith("ITEM: TIMESTEP"):
-            i += 1
-            continue
-        step = int(lines[i + 1])
-        i += 2
-        time = float("nan")
-        if lines[i].startswith("ITEM: TIME"):
+        item = lines[i]
+        if item.startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            i += 2
+        elif item.startswith("ITEM: TIME"):
             time = float(lines[i + 1])
             i += 2
-        natoms = int(lines[i + 1])
-        i += 2
-        box = np.array([[float(v) for v in lines[i + 1 + k].split()[:2]] for k in range(3)])
-        i += 4
-        names = lines[i].split()[2:]
-        data = np.array([lines[i + 1 + k].split() for k in range(natoms)], dtype=float)
-        data = data.reshape(natoms, len(names))
-        i += 1 + natoms
-        cols = {name: data[:, c] for c, name in enumerate(names)}
-        if "id" in cols:
-            order = np.argsort(cols["id"])
-            cols = {k: v[order] for k, v in cols.items()}
-            cols["id"] = cols["id"].astype(np.int64)
-        frames.append(Frame(step=step, time=time, box=box, columns=cols))
+        elif item.startswith("ITEM: NUMBER OF ATOMS"):
+            natoms = int(lines[i + 1])
+            i += 2
+        elif item.startswith("ITEM: BOX BOUNDS"):
+            box = np.array([[float(v) for v in lines[i + 1 + k].split()[:2]] for k in range(3)])
+            i += 4
+        elif item.startswith("ITEM: ATOMS"):
+            names = item.split()[2:]
+            rows = [lines[i + 1 + k].split() for k in range(natoms)]
+            data = np.array(rows, dtype=float).reshape(natoms, len(names))
+            i += 1 + natoms
+            cols = {name: data[:, c] for c, name in enumerate(names)}
+            if "id" in cols:
+                order = np.argsort(cols["id"])
+                cols = {k: v[order] for k, v in cols.items()}
+                cols["id"] = cols["id"].astype(np.int64)
+            frames.append(Frame(step=step, time=time, box=box, columns=cols))
+            time = float("nan")
+        else:
+            i += 1
     return frames

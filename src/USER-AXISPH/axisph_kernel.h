@@ -64,6 +64,23 @@ class CubicSpline2D {
     }
   }
 
+  // second moment (1/2) int x^2 g dA of the regularised conduction weight
+  // g = -2 (dw/dr) r / (r^2 + eta h^2) of eq. 10: 1 for eta = 0, below 1 otherwise
+  double conduction_moment(double eta) const
+  {
+    static constexpr int NSIMPSON = 4000;
+    const double step = 2.0 / NSIMPSON;
+    CubicSpline2D unit;
+    unit.set(1.0);
+    double sum = 0.0;
+    for (int k = 0; k <= NSIMPSON; k++) {
+      const double nu = k * step;
+      const double weight = (k == 0 || k == NSIMPSON) ? 1.0 : ((k % 2) ? 4.0 : 2.0);
+      sum += weight * (-unit.dwdr_over_r(nu)) * nu * nu * nu * nu * nu / (nu * nu + eta);
+    }
+    return MY_PI * sum * step / 3.0;
+  }
+
   double h = 0.0, hinv = 0.0, norm = 0.0, cut = 0.0, cutsq = 0.0;
 };
 

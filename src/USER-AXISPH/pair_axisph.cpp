@@ -26,8 +26,8 @@
 using namespace LAMMPS_NS;
 using namespace Axisph;
 
-// regularisation of the conduction sum: r^2 + ETA h^2 (eq. 10)
-static constexpr double ETA = 0.01;
+// regularisation of the conduction sum: r^2 + eta h^2 (eq. 10)
+static constexpr double DEFAULT_ETA = 0.01;
 static constexpr double DEFAULT_HFAC = 2.0;
 
 /* ---------------------------------------------------------------------- */
@@ -43,6 +43,9 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   comm_forward = 1;
   comm_reverse = 1;
   hfac = DEFAULT_HFAC;
+  eta = DEFAULT_ETA;
+  eta_correct = 1;
+  gscale = 1.0;
   heat_form = CONSERVATIVE;
   default_rule = InterfaceRule::HARMONIC;
   heat_flag = 0;
@@ -112,6 +115,11 @@ void PairAxisph::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style axisph: heatflux must be conservative or shepard, got {}",
                    form);
+    } else if (key == "eta") {
+      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (eta < 0.0) error->all(FLERR, "Pair style axisph: eta must be >= 0, got {}", eta);
+    } else if (key == "etacorr") {
+      eta_correct = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "interface") {
       default_rule = parse_interface_rule(lmp, arg[iarg + 1]);
     } else {
@@ -188,6 +196,7 @@ void PairAxisph::init_style()
 
   axisym = fix->axisymmetric() ? 1 : 0;
   kernel.set(hfac * fix->spacing());
+  gscale = eta_correct ? 1.0 / kernel.conduction_moment(eta) : 1.0;
 
   heat_flag = 0;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -336,7 +345,8 @@ void PairAxisph::compute_weights()
      with rbar_ij = (r_i + r_j)/2: antisymmetric pair terms, total heat is conserved
    CONSERVE = 0: q_i = (1/W~_i) sum_j lam S_j (T_j - T_i) [g_ij + (1/r_i) dw_ji/dr_i]
      as printed in the paper
-   g_ij = 2 (r_ji . grad_i w_ji) / (r_ji^2 + ETA h^2)
+   g_ij = 2 (r_ji . grad_i w_ji) / (r_ji^2 + eta h^2), divided by its second moment
+   (conduction_moment) unless etacorr no, so that the effective conductivity is lam
 ------------------------------------------------------------------------- */
 
 template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
@@ -349,7 +359,8 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
-  const double eta = ETA * kernel.h * kernel.h;
+  const double etah2 = eta * kernel.h * kernel.h;
+  const double gs = -2.0 * gscale;
 
   for (int i = 0; i < nall; i++) qdot[i] = 0.0;
 
@@ -382,7 +393,7 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
       // the direct pair and, next to the axis, the partner's mirror image
       double r = sqrt(rsq);
       double fdr = kernel.dwdr_over_r(r);
-      double g = -2.0 * fdr * rsq / (rsq + eta);
+      double g = gs * fdr * rsq / (rsq + etah2);
       double gi = g, gj = g;
       if (!CONSERVE && AXISYM) {
         gi += fdr * delx / xi;
@@ -395,7 +406,7 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
         if (rsqm < cutsq_k) {
           rm = sqrt(rsqm);
           const double fdrm = kernel.dwdr_over_r(rm);
-          const double gm = -2.0 * fdrm * rsqm / (rsqm + eta);
+          const double gm = gs * fdrm * rsqm / (rsqm + etah2);
           gi += gm;
           gj += gm;
           if (!CONSERVE) {

@@ -48,6 +48,9 @@ class PairAxisph : public Pair {
   class FixAxisph *fix;
   Axisph::CubicSpline2D kernel;
   double hfac;      // h / particle spacing
+  double eta;       // regularisation r^2 + eta h^2 of eq. 10
+  int eta_correct;  // 1 = divide the conduction weight by its second moment
+  double gscale;    // that factor, or 1
   int heat_form;
   Axisph::InterfaceRule default_rule;
   std::vector<Axisph::Material> mat;
