@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "pair_axisph.h"
 #include "update.h"
@@ -30,12 +31,15 @@ static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
 
 // per-atom custom properties of the state, in the order of the idx_* members
+// columns of the per-atom output array
+static constexpr int NPERATOM = 2;
+
 static const char *const STATE_NAMES[] = {"rho", "temp", "szz", "srr", "szr", "epsp", "epsdotp"};
 
 /* ---------------------------------------------------------------------- */
 
 FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), id_state(nullptr)
+    Fix(lmp, narg, arg), pair(nullptr), id_state(nullptr), peratom(nullptr)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix axisph", error);
 
@@ -85,11 +89,17 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   global_freq = 1;
   extvector = 0;
   comm_forward = 1;
+  peratom_flag = 1;
+  size_peratom_cols = NPERATOM;
+  peratom_freq = 1;
+  FixAxisph::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
   tau1 = tau2 = 0.0;
+  rate_max = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
 }
 
@@ -97,8 +107,10 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
 FixAxisph::~FixAxisph()
 {
+  if (modify->nfix) atom->delete_callback(id, Atom::GROW);
   if (id_state && modify->nfix) modify->delete_fix(id_state);
   delete[] id_state;
+  memory->destroy(peratom);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -257,6 +269,8 @@ void FixAxisph::setup_pre_force(int)
 void FixAxisph::setup(int)
 {
   update_timestep();
+  check_conduction_step();
+  fill_peratom();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -289,6 +303,62 @@ void FixAxisph::end_of_step()
 {
   check_state();
   update_timestep();
+  if (pair->conduction_rate_step() == update->ntimestep) check_conduction_step();
+  fill_peratom();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAxisph::fill_peratom()
+{
+  const double *dtemp = pair->temperature_rate();
+  const double *wsum = pair->shepard_sum();
+  const int nlocal = atom->nlocal;
+  const bool heat = pair->heat_active();
+  for (int i = 0; i < nlocal; i++) {
+    peratom[i][0] = heat ? dtemp[i] : 0.0;
+    peratom[i][1] = wsum[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAxisph::grow_arrays(int nmax)
+{
+  memory->grow(peratom, nmax, NPERATOM, "fix_axisph:peratom");
+  array_atom = peratom;
+}
+
+double FixAxisph::memory_usage()
+{
+  return (double) atom->nmax * NPERATOM * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   the explicit conduction update T_i += dt sum_j a_ij (T_j - T_i) is
+   unstable once dt sum_j a_ij > 2 for some atom (for the conservative form
+   the largest eigenvalue is at least the largest diagonal entry); below 1 it
+   also keeps a discrete maximum principle
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_conduction_step()
+{
+  if (!pair->heat_active()) return;
+  struct {
+    double value;
+    int rank;
+  } in{pair->conduction_rate(), comm->me}, out{0.0, 0};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  rate_max = out.value;
+  const double number = update->dt * rate_max;
+  if (number <= 2.0) return;
+
+  tagint tag = pair->conduction_rate_atom();
+  MPI_Bcast(&tag, 1, MPI_LMP_TAGINT, out.rank, world);
+  error->all(FLERR,
+             "Fix axisph: unstable conduction step at atom {}, step {}: dt * (sum of its conduction "
+             "weights) = {:.4g} > 2; lower kappa2 (now {}) below {:.4g} or dtmax",
+             tag, update->ntimestep, number, kappa2, kappa2 * 2.0 / number);
 }
 
 /* ----------------------------------------------------------------------
@@ -380,12 +450,14 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
 
 /* ----------------------------------------------------------------------
    1 dt, 2 tau_1, 3 tau_2 (0 where not active), 4 kinetic, 5 internal,
-   6 total energy, 7 heat content sum m C_V T
+   6 total energy, 7 heat content sum m C_V T, 8 conduction stability number
+   dt max_i sum_j |a_ij| (unstable above 2)
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
 {
   if (n == 0) return update->dt;
+  if (n == 7) return update->dt * rate_max;
   if (n == 1) return tau1;
   if (n == 2) return tau2;
   double ke, ie, heat;

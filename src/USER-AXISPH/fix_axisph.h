@@ -29,6 +29,8 @@ class FixAxisph : public Fix {
   void end_of_step() override;
   int modify_param(int, char **) override;
   double compute_vector(int) override;
+  void grow_arrays(int) override;
+  double memory_usage() override;
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -49,12 +51,16 @@ class FixAxisph : public Fix {
   double temp_init;    // temperature given to atoms without one
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp;
   double tau1, tau2;
+  double **peratom;    // per-atom output: dT/dt, W~
+  double rate_max;    // largest conduction rate of an atom, see check_conduction_step()
 
   void find_state();
   void init_state();
   void check_positions();
   void check_state();
   void update_timestep();
+  void check_conduction_step();
+  void fill_peratom();
   void sum_energies(double &, double &, double &) const;
 };
 

@@ -34,7 +34,7 @@ static constexpr double DEFAULT_HFAC = 2.0;
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
-    vol(nullptr), wsum(nullptr), qdot(nullptr), dtemp(nullptr), comm_array(nullptr)
+    vol(nullptr), wsum(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), comm_array(nullptr)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -52,6 +52,9 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   axisym = 1;
   static_positions = 0;
   weights_step = -1;
+  rate_step = -1;
+  rate_max = 0.0;
+  rate_tag = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -68,6 +71,7 @@ PairAxisph::~PairAxisph()
   memory->destroy(vol);
   memory->destroy(wsum);
   memory->destroy(qdot);
+  memory->destroy(qrate);
   memory->destroy(dtemp);
 }
 
@@ -242,10 +246,12 @@ void PairAxisph::grow_work_arrays()
   memory->destroy(vol);
   memory->destroy(wsum);
   memory->destroy(qdot);
+  memory->destroy(qrate);
   memory->destroy(dtemp);
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
   memory->create(qdot, nmax, "pair:qdot");
+  memory->create(qrate, nmax, "pair:qrate");
   memory->create(dtemp, nmax, "pair:dtemp");
   weights_step = -1;
 }
@@ -259,16 +265,19 @@ void PairAxisph::compute(int eflag, int vflag)
   if (!weights_current()) compute_weights();
 
   if (!heat_flag) return;
-  if (axisym) {
-    if (heat_form == CONSERVATIVE)
-      compute_heat<1, 1>();
-    else
-      compute_heat<1, 0>();
-  } else {
-    if (heat_form == CONSERVATIVE)
-      compute_heat<0, 1>();
-    else
-      compute_heat<0, 0>();
+
+  // the conduction rates depend on positions only: evaluate them with the kernel sums
+  const int rate = (weights_step == update->ntimestep) ? 1 : 0;
+  const int form = 4 * axisym + 2 * (heat_form == CONSERVATIVE) + rate;
+  switch (form) {
+    case 0: compute_heat<0, 0, 0>(); break;
+    case 1: compute_heat<0, 0, 1>(); break;
+    case 2: compute_heat<0, 1, 0>(); break;
+    case 3: compute_heat<0, 1, 1>(); break;
+    case 4: compute_heat<1, 0, 0>(); break;
+    case 5: compute_heat<1, 0, 1>(); break;
+    case 6: compute_heat<1, 1, 0>(); break;
+    default: compute_heat<1, 1, 1>(); break;
   }
 }
 
@@ -342,14 +351,16 @@ void PairAxisph::compute_weights()
 /* ----------------------------------------------------------------------
    conduction (eq. 10, interface eqs. 17-19), dT/dt of owned atoms
    CONSERVE = 1: q_i = (1/r_i) sum_j lam S_j rbar_ij (T_j - T_i) g_ij 2/(W~_i + W~_j)
-     with rbar_ij = (r_i + r_j)/2: antisymmetric pair terms, total heat is conserved
+     with rbar_ij the radius at the middle of the pair, (r_i + r_j)/2 for the direct
+     pair and |r_i - r_j|/2 for the mirror image: the pair terms are antisymmetric
+     and the total heat sum_i m_i C_V T_i is conserved to round-off
    CONSERVE = 0: q_i = (1/W~_i) sum_j lam S_j (T_j - T_i) [g_ij + (1/r_i) dw_ji/dr_i]
      as printed in the paper
    g_ij = 2 (r_ji . grad_i w_ji) / (r_ji^2 + eta h^2), divided by its second moment
    (conduction_moment) unless etacorr no, so that the effective conductivity is lam
 ------------------------------------------------------------------------- */
 
-template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
+template <int AXISYM, int CONSERVE, int RATE> void PairAxisph::compute_heat()
 {
   double **x = atom->x;
   const int *type = atom->type;
@@ -363,6 +374,8 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
   const double gs = -2.0 * gscale;
 
   for (int i = 0; i < nall; i++) qdot[i] = 0.0;
+  if (RATE)
+    for (int i = 0; i < nall; i++) qrate[i] = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -376,7 +389,7 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
     const double ti = temp[i];
     const double *lam_i = lam[itype];
     const int *linear_i = linear[itype];
-    double qi = 0.0;
+    double qi = 0.0, ri = 0.0;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -388,32 +401,41 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
       const double rsq = delx * delx + dely * dely;
       if (rsq >= cutsq_k) continue;
       const int jtype = type[j];
-      const double dtij = temp[j] - ti;
 
-      // the direct pair and, next to the axis, the partner's mirror image
-      double r = sqrt(rsq);
-      double fdr = kernel.dwdr_over_r(r);
-      double g = gs * fdr * rsq / (rsq + etah2);
+      // weights of the direct pair and, next to the axis, of the partner's mirror image
+      const double r = sqrt(rsq);
+      const double fdr = kernel.dwdr_over_r(r);
+      const double g = gs * fdr * rsq / (rsq + etah2);
       double gi = g, gj = g;
       if (!CONSERVE && AXISYM) {
         gi += fdr * delx / xi;
         gj -= fdr * delx / xj;
       }
-      double rm = 0.0;
+      if (CONSERVE && AXISYM) {
+        gi *= 0.5 * (xi + xj);
+        gj = gi;
+      }
       if (AXISYM) {
         const double sx = xi + xj;
         const double rsqm = sx * sx + dely * dely;
         if (rsqm < cutsq_k) {
-          rm = sqrt(rsqm);
-          const double fdrm = kernel.dwdr_over_r(rm);
+          const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
           const double gm = gs * fdrm * rsqm / (rsqm + etah2);
-          gi += gm;
-          gj += gm;
-          if (!CONSERVE) {
-            gi += fdrm * sx / xi;
-            gj += fdrm * sx / xj;
+          if (CONSERVE) {
+            // radius at the midpoint of the segment to the mirror image
+            const double gmr = gm * 0.5 * fabs(delx);
+            gi += gmr;
+            gj += gmr;
+          } else {
+            gi += gm + fdrm * sx / xi;
+            gj += gm + fdrm * sx / xj;
           }
         }
+      }
+      if (CONSERVE) {
+        const double c = 2.0 / (wsum[i] + wsum[j]);
+        gi *= c;
+        gj *= c;
       }
 
       double li = lam_i[jtype], lj = li;
@@ -423,28 +445,43 @@ template <int AXISYM, int CONSERVE> void PairAxisph::compute_heat()
         lj = interface_conductivity(InterfaceRule::LINEAR, lamj, lami, r, cut);
       }
 
-      double ci = gi * dtij, cj = gj * dtij;
-      if (CONSERVE) {
-        double c = 2.0 / (wsum[i] + wsum[j]);
-        if (AXISYM) c *= 0.5 * (xi + xj);
-        ci *= c;
-        cj *= c;
+      const double ai = li * vol[j] * gi, aj = lj * vol[i] * gj;
+      const double dtij = temp[j] - ti;
+      qi += ai * dtij;
+      if (newton_pair || j < nlocal) qdot[j] -= aj * dtij;
+      if (RATE) {
+        ri += fabs(ai);
+        if (newton_pair || j < nlocal) qrate[j] += fabs(aj);
       }
-      qi += li * vol[j] * ci;
-      if (newton_pair || j < nlocal) qdot[j] -= lj * vol[i] * cj;
     }
     qdot[i] += qi;
+    if (RATE) qrate[i] += ri;
   }
 
-  if (newton_pair) communicate(qdot, true);
+  if (newton_pair) {
+    communicate(qdot, true);
+    if (RATE) communicate(qrate, true);
+  }
 
+  // dT_i/dt = q_i / (rho_i C_V); the rate of atom i is the sum of its weights, scaled alike
+  rate_max = 0.0;
+  rate_tag = 0;
+  const tagint *tag = atom->tag;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    double q = qdot[i];
-    if (CONSERVE && AXISYM) q /= x[i][0];
-    if (!CONSERVE) q /= wsum[i];
-    dtemp[i] = q / (rho[i] * mat[type[i]].cv);
+    double scale = 1.0 / (rho[i] * mat[type[i]].cv);
+    if (CONSERVE && AXISYM) scale /= x[i][0];
+    if (!CONSERVE) scale /= wsum[i];
+    dtemp[i] = qdot[i] * scale;
+    if (RATE) {
+      qrate[i] *= scale;
+      if (qrate[i] > rate_max) {
+        rate_max = qrate[i];
+        rate_tag = tag[i];
+      }
+    }
   }
+  if (RATE) rate_step = update->ntimestep;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -485,5 +522,5 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairAxisph::memory_usage()
 {
-  return 4.0 * nmax * sizeof(double);
+  return 5.0 * nmax * sizeof(double);
 }

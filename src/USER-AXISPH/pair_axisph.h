@@ -41,6 +41,12 @@ class PairAxisph : public Pair {
   const double *temperature_rate() const { return dtemp; }
   const double *shepard_sum() const { return wsum; }
 
+  // largest conduction rate sum_j |a_ij| of an owned atom (dT_i/dt = sum_j a_ij (T_j - T_i))
+  // and its tag, as of the last step the kernel sums were evaluated
+  double conduction_rate() const { return rate_max; }
+  tagint conduction_rate_atom() const { return rate_tag; }
+  bigint conduction_rate_step() const { return rate_step; }
+
   // normalisation of the conduction sum (eq. 10)
   enum HeatForm { CONSERVATIVE, SHEPARD };
 
@@ -61,11 +67,15 @@ class PairAxisph : public Pair {
   int axisym;
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
   bigint weights_step;     // step at which the kernel sums were last computed
+  bigint rate_step;        // step at which rate_max was last computed
+  double rate_max;
+  tagint rate_tag;
 
   int nmax;
   double *vol;      // particle area S = m / (rho r) in the (r, z) plane
   double *wsum;     // Shepard sum W~ over own body and contact partners (eqs. 8, 16)
   double *qdot;     // conduction sum of eq. 10
+  double *qrate;    // sum of the absolute conduction weights of an atom
   double *dtemp;    // dT/dt of owned atoms
   double *comm_array;    // array moved by the next forward or reverse communication
 
@@ -73,7 +83,7 @@ class PairAxisph : public Pair {
   void grow_work_arrays();
   bool weights_current() const;
   void compute_weights();
-  template <int AXISYM, int CONSERVE> void compute_heat();
+  template <int AXISYM, int CONSERVE, int RATE> void compute_heat();
   void communicate(double *array, bool reverse);
 };
 
