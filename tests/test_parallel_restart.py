@@ -1,0 +1,106 @@
+"""Rank-count and newton independence, restart round trips, reference dumps."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from axisph.dump import read_dump
+from conftest import EXAMPLES, REFERENCE, run_deck, run_text
+
+H1 = EXAMPLES / "heat-source" / "in.h1"
+H3 = EXAMPLES / "thermal-contact" / "in.h3"
+
+
+def by_position(frame):
+    """Atom order by position: create_atoms numbers atoms differently on different rank counts."""
+    return np.lexsort((np.round(frame["y"] * 1e12), np.round(frame["x"] * 1e12)))
+
+
+def max_rel_diff(a, b, column="d_temp"):
+    """Largest difference of a column between two dumps, relative to its largest value;
+    atoms are matched by position (the heat-only decks do not move them)."""
+    fa, fb = read_dump(a), read_dump(b)
+    assert len(fa) == len(fb)
+    worst = 0.0
+    for x, y in zip(fa, fb):
+        assert x.step == y.step
+        ia, ib = by_position(x), by_position(y)
+        assert np.array_equal(x["x"][ia], y["x"][ib]) and np.array_equal(x["y"][ia], y["y"][ib])
+        diff = np.max(np.abs(x[column][ia] - y[column][ib]))
+        worst = max(worst, float(diff / np.max(np.abs(x[column]))))
+    return worst
+
+
+@pytest.mark.parametrize("deck,dx", [(H1, 0.8e-6), (H3, 0.4e-6)])
+def test_two_ranks_match_one(tmp_path: Path, deck: Path, dx: float) -> None:
+    run_deck(deck, tmp_path, dx=dx, dump="serial.dump")
+    run_deck(deck, tmp_path, nprocs=2, dx=dx, dump="mpi.dump")
+    assert max_rel_diff(tmp_path / "serial.dump", tmp_path / "mpi.dump") < 1e-10
+
+
+def test_newton_off_matches_on(tmp_path: Path) -> None:
+    run_deck(H3, tmp_path, dx=0.4e-6, dump="on.dump", newton="on")
+    run_deck(H3, tmp_path, nprocs=2, dx=0.4e-6, dump="off.dump", newton="off")
+    assert max_rel_diff(tmp_path / "on.dump", tmp_path / "off.dump") < 1e-10
+
+
+SETUP = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+atom_modify map array
+lattice sq 0.4e-6 origin 0.5 0.5 0
+region box block 0 10 -20 20 -0.5 0.5
+create_box 2 box
+region al block 0 10 0 20 -0.5 0.5
+region ti block 0 10 -20 0 -0.5 0.5
+create_atoms 1 region al
+create_atoms 2 region ti
+neighbor 0.08e-6 bin
+"""
+STYLES = """
+fix sph all axisph axisymmetric 0.4e-6 dtmax 5e-10
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 conduction 209
+pair_coeff 2 2 rho0 4500 cv 533 conduction 21.9
+pair_coeff 1 2 contact conductivity harmonic
+"""
+INIT = """
+set type 1 d_temp 473.15
+set type 2 d_temp 273.15
+"""
+OUTPUT = """
+dump d all custom 10 {name} id type x y d_temp d_rho mass
+dump_modify d format float %.15g
+"""
+
+
+@pytest.mark.parametrize("ranks", [(1, 1), (2, 2), (2, 1)])
+def test_restart_continues_identically(tmp_path: Path, ranks) -> None:
+    straight = SETUP + STYLES + INIT + "run 20\n" + OUTPUT.format(name="straight.dump") + "run 20\n"
+    first = SETUP + STYLES + INIT + "run 20\nwrite_restart half.restart\n"
+    second = ("read_restart half.restart\nneighbor 0.08e-6 bin\n" + STYLES
+              + OUTPUT.format(name="resumed.dump") + "run 20\n")
+    for text, name, n in ((straight, "in.straight", 1), (first, "in.first", ranks[0]),
+                          (second, "in.second", ranks[1])):
+        result = run_text(text, tmp_path, nprocs=n, name=name)
+        assert result.returncode == 0 and not result.error, result.output[-2000:]
+    for column in ("d_temp", "mass", "d_rho"):
+        assert max_rel_diff(tmp_path / "straight.dump", tmp_path / "resumed.dump", column) < 1e-12
+
+
+REGRESSION = REFERENCE / "h3_axisymmetric_0.4um.dump"
+
+
+def test_regression_h3(tmp_path: Path) -> None:
+    run_deck(H3, tmp_path, dx=0.4e-6, dump="h3.dump", nout=2)
+    if os.environ.get("AXISPH_REGENERATE"):
+        REGRESSION.parent.mkdir(exist_ok=True)
+        shutil.copy(tmp_path / "h3.dump", REGRESSION)
+    assert max_rel_diff(REGRESSION, tmp_path / "h3.dump") < 1e-12
