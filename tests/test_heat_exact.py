@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, run_deck
-from heatcases import (H1_STRENGTH, H2_STRENGTH, TBG, h1_errors, h2_errors, h3_errors,
-                       heat_content, load)
+from axisph.cases import (H1_STRENGTH, H2_STRENGTH, TBG, h1_errors, h2_errors, h3_errors,
+                       heat_content)
+from axisph.dump import read_dump as load
 
 H1 = EXAMPLES / "heat-source" / "in.h1"
 H2 = EXAMPLES / "heat-source" / "in.h2"

@@ -1,15 +1,14 @@
-"""Run the heat-conduction example decks and measure their errors (used by tests and bench)."""
+"""The heat-conduction verification cases H1-H3: parameters and error measures."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Dict, List
 
 import numpy as np
 
-from axisph import exact
-from axisph.dump import Frame, read_dump
+from . import exact
+from .dump import Frame
 
 AL = dict(conductivity=209.0, density=2700.0, heat_capacity=880.0)
 TI = dict(conductivity=21.9, density=4500.0, heat_capacity=533.0)
@@ -28,13 +27,6 @@ class Errors:
     time: float
     l2: float
     max: float
-
-
-def _errors(frame: Frame, numeric: np.ndarray, exact_t: np.ndarray, scale: float,
-            weight: np.ndarray) -> Errors:
-    diff = numeric - exact_t
-    l2 = float(np.sqrt(np.sum(weight * diff**2) / np.sum(weight)) / scale)
-    return Errors(frame.time, l2, float(np.max(np.abs(diff)) / scale))
 
 
 def h1_errors(frames: List[Frame], dx: float, walls: bool = True) -> List[Errors]:
@@ -105,6 +97,3 @@ def heat_content(frame: Frame, dx: float, axisymmetric: bool, rho_cv: np.ndarray
     weight = 2.0 * np.pi * frame["x"] if axisymmetric else 1.0
     return float(np.sum(rho_cv * frame["d_temp"] * weight) * dx * dx)
 
-
-def load(path: Path) -> List[Frame]:
-    return read_dump(path)
