@@ -8,6 +8,9 @@
 #include "lammps.h"
 #include "utils.h"
 
+#include <cmath>
+#include <limits>
+
 using namespace LAMMPS_NS;
 using namespace Axisph;
 
@@ -15,38 +18,128 @@ static constexpr char CMD[] = "pair_coeff axisph";
 
 /* ---------------------------------------------------------------------- */
 
-static double next_value(LAMMPS *lmp, int narg, char **arg, int iarg)
+double Strength::yield(double epsp, double epsdotp, double temp) const
 {
-  if (iarg + 1 >= narg)
-    utils::missing_cmd_args(FLERR, fmt::format("{} {}", CMD, arg[iarg]), lmp->error);
-  return utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  if (kind == ELASTIC) return std::numeric_limits<double>::max();
+  if (kind == CONSTANT) return y0;
+
+  // Johnson-Cook (eq. 3): no rate softening below epsdot0, no strength at or above Tm
+  if (temp >= tmelt) return 0.0;
+  const double hardening = a + ((epsp > 0.0) ? b * pow(epsp, n) : 0.0);
+  const double rate = (epsdotp > epsdot0) ? 1.0 + c * log(epsdotp / epsdot0) : 1.0;
+  const double thomol = (temp > troom) ? (temp - troom) / (tmelt - troom) : 0.0;
+  return hardening * rate * (1.0 - pow(thomol, m));
 }
+
+/* ---------------------------------------------------------------------- */
+
+double Material::sound_speed(double rho) const
+{
+  return sqrt((eos.bulk + 4.0 * shear / 3.0) / rho);
+}
+
+/* ----------------------------------------------------------------------
+   p(rho, T) = 0:  Gamma C_V dT rho^2 + K rho - K rho0 = 0
+------------------------------------------------------------------------- */
+
+double Material::zero_pressure_density(double temp) const
+{
+  if (!eos.active) return rho0;
+  const double a = eos.gamma * cv * (temp - tref);
+  if (a == 0.0) return rho0;
+  const double k = eos.bulk;
+  return 2.0 * k * rho0 / (k + sqrt(k * k + 4.0 * a * k * rho0));
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace {
+
+// reads the numbers after keyword arg[iarg]
+class Reader {
+ public:
+  Reader(LAMMPS *lmp, int narg, char **arg) : lmp(lmp), narg(narg), arg(arg) {}
+
+  double value(int iarg, int k, const char *what) const
+  {
+    if (iarg + k >= narg)
+      utils::missing_cmd_args(FLERR, fmt::format("{} {} ({})", CMD, arg[iarg], what), lmp->error);
+    return utils::numeric(FLERR, arg[iarg + k], false, lmp);
+  }
+
+ private:
+  LAMMPS *lmp;
+  int narg;
+  char **arg;
+};
+
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
 {
   Error *error = lmp->error;
+  const Reader read(lmp, narg, arg);
   Material mat;
-  bool have_rho0 = false, have_cv = false;
+  bool have_rho0 = false, have_cv = false, have_shear = false;
 
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "rho0") {
-      mat.rho0 = next_value(lmp, narg, arg, iarg);
+      mat.rho0 = read.value(iarg, 1, "density");
       have_rho0 = true;
       iarg += 2;
     } else if (key == "cv") {
-      mat.cv = next_value(lmp, narg, arg, iarg);
+      mat.cv = read.value(iarg, 1, "specific heat");
       have_cv = true;
       iarg += 2;
     } else if (key == "tref") {
-      mat.tref = next_value(lmp, narg, arg, iarg);
+      mat.tref = read.value(iarg, 1, "temperature");
       iarg += 2;
     } else if (key == "conduction") {
-      mat.conduction.lambda = next_value(lmp, narg, arg, iarg);
+      mat.conduction.lambda = read.value(iarg, 1, "conductivity");
       iarg += 2;
+    } else if (key == "eos") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, fmt::format("{} eos", CMD), error);
+      if (std::string(arg[iarg + 1]) != "mie")
+        error->all(FLERR, "{}: unknown eos {} (use mie)", CMD, arg[iarg + 1]);
+      mat.eos.active = true;
+      mat.eos.bulk = read.value(iarg, 2, "bulk modulus K");
+      mat.eos.gamma = read.value(iarg, 3, "Grueneisen coefficient");
+      iarg += 4;
+    } else if (key == "shear") {
+      mat.shear = read.value(iarg, 1, "shear modulus");
+      have_shear = true;
+      iarg += 2;
+    } else if (key == "strength") {
+      if (iarg + 1 >= narg)
+        utils::missing_cmd_args(FLERR, fmt::format("{} strength", CMD), error);
+      const std::string model = arg[iarg + 1];
+      if (model == "elastic") {
+        mat.strength.kind = Strength::ELASTIC;
+        iarg += 2;
+      } else if (model == "constant") {
+        mat.strength.kind = Strength::CONSTANT;
+        mat.strength.y0 = read.value(iarg, 2, "yield stress");
+        iarg += 3;
+      } else if (model == "johnson/cook") {
+        auto &s = mat.strength;
+        s.kind = Strength::JOHNSON_COOK;
+        s.a = read.value(iarg, 2, "A");
+        s.b = read.value(iarg, 3, "B");
+        s.n = read.value(iarg, 4, "n");
+        s.c = read.value(iarg, 5, "C");
+        s.m = read.value(iarg, 6, "m");
+        s.tmelt = read.value(iarg, 7, "Tm");
+        s.troom = read.value(iarg, 8, "Troom");
+        s.epsdot0 = read.value(iarg, 9, "epsdot0");
+        iarg += 10;
+      } else {
+        error->all(FLERR, "{}: unknown strength model {} (use elastic, constant or johnson/cook)",
+                   CMD, model);
+      }
     } else {
       error->all(FLERR, "Unknown {} keyword: {}", CMD, key);
     }
@@ -59,6 +152,37 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
   if (mat.tref <= 0.0) error->all(FLERR, "{}: tref must be > 0 K, got {}", CMD, mat.tref);
   if (mat.conduction.lambda < 0.0)
     error->all(FLERR, "{}: conduction must be >= 0, got {}", CMD, mat.conduction.lambda);
+
+  if (have_shear && !mat.eos.active)
+    error->all(FLERR, "{}: shear needs an equation of state (keyword eos)", CMD);
+  if (mat.eos.active) {
+    if (mat.eos.bulk <= 0.0)
+      error->all(FLERR, "{}: bulk modulus K must be > 0, got {}", CMD, mat.eos.bulk);
+    if (mat.eos.gamma < 0.0)
+      error->all(FLERR, "{}: Grueneisen coefficient must be >= 0, got {}", CMD, mat.eos.gamma);
+    if (mat.shear < 0.0) error->all(FLERR, "{}: shear modulus must be >= 0, got {}", CMD, mat.shear);
+    const double k = mat.eos.bulk, mu = mat.shear;
+    const double poisson = (3.0 * k - 2.0 * mu) / (2.0 * (3.0 * k + mu));
+    if (poisson < 0.0)
+      error->all(FLERR, "{}: K = {} and mu = {} imply a Poisson ratio {:.3f} < 0", CMD, k, mu,
+                 poisson);
+  }
+  if (mat.strength.kind != Strength::ELASTIC && !(mat.eos.active && mat.shear > 0.0))
+    error->all(FLERR, "{}: a strength model needs eos and shear > 0", CMD);
+
+  const auto &s = mat.strength;
+  if (s.kind == Strength::CONSTANT && s.y0 < 0.0)
+    error->all(FLERR, "{}: yield stress must be >= 0, got {}", CMD, s.y0);
+  if (s.kind == Strength::JOHNSON_COOK) {
+    if (s.a < 0.0 || s.b < 0.0 || s.c < 0.0)
+      error->all(FLERR, "{}: johnson/cook A, B and C must be >= 0, got {} {} {}", CMD, s.a, s.b, s.c);
+    if (s.n <= 0.0 || s.m <= 0.0)
+      error->all(FLERR, "{}: johnson/cook n and m must be > 0, got {} {}", CMD, s.n, s.m);
+    if (s.tmelt <= s.troom)
+      error->all(FLERR, "{}: johnson/cook Tm = {} must exceed Troom = {}", CMD, s.tmelt, s.troom);
+    if (s.epsdot0 <= 0.0)
+      error->all(FLERR, "{}: johnson/cook epsdot0 must be > 0, got {}", CMD, s.epsdot0);
+  }
   return mat;
 }
 
@@ -66,15 +190,9 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
 
 InterfaceRule Axisph::parse_interface_rule(LAMMPS *lmp, const std::string &word)
 {
-  Error *error = lmp->error;
   if (word == "harmonic") return InterfaceRule::HARMONIC;
   if (word == "linear") return InterfaceRule::LINEAR;
-  error->all(FLERR, "{}: unknown interface conductivity rule {} (use harmonic or linear)", CMD,
-             word);
+  lmp->error->all(FLERR, "{}: unknown interface conductivity rule {} (use harmonic or linear)",
+                  CMD, word);
   return InterfaceRule::HARMONIC;
-}
-
-const char *Axisph::interface_rule_name(InterfaceRule rule)
-{
-  return (rule == InterfaceRule::LINEAR) ? "linear" : "harmonic";
 }

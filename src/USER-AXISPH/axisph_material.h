@@ -15,11 +15,32 @@ namespace Axisph {
 // conductivity of a pair of particles of two different bodies (paper eqs. 17-19)
 enum class InterfaceRule { HARMONIC, LINEAR };
 
-// Fourier conduction with a constant conductivity (W/(m K))
+// Fourier conduction with a constant conductivity
 struct Conduction {
   double lambda = 0.0;
 
   bool active() const { return lambda > 0.0; }
+};
+
+// cold + thermal equation of state (paper section 1):
+// p = K (1 - rho0/rho) + Gamma rho C_V (T - T0),  e_cold = K/(2 rho0) (1 - rho0/rho)^2
+struct EquationOfState {
+  bool active = false;
+  double bulk = 0.0;     // bulk modulus K
+  double gamma = 0.0;    // Grueneisen coefficient
+};
+
+// yield stress of the deviatoric stress (paper eq. 3, or a constant)
+struct Strength {
+  enum Kind { ELASTIC, CONSTANT, JOHNSON_COOK };
+  Kind kind = ELASTIC;
+  double y0 = 0.0;                               // constant yield stress
+  double a = 0.0, b = 0.0, n = 1.0, c = 0.0;     // Johnson-Cook A, B, n, C
+  double m = 1.0, tmelt = 0.0, troom = 293.15;   // thermal softening
+  double epsdot0 = 1.0;                          // reference plastic strain rate
+
+  // Y(eps_p, epsdot_p, T); a huge value for ELASTIC
+  double yield(double epsp, double epsdotp, double temp) const;
 };
 
 // one material: reference state, heat capacity and its physics slots
@@ -27,7 +48,30 @@ struct Material {
   double rho0 = 0.0;      // reference density
   double cv = 0.0;        // specific heat at constant volume
   double tref = 293.15;   // reference temperature T0 of the internal energy
+  double shear = 0.0;     // shear modulus mu
   Conduction conduction;
+  EquationOfState eos;
+  Strength strength;
+
+  double pressure(double rho, double temp) const
+  {
+    return eos.bulk * (1.0 - rho0 / rho) + eos.gamma * rho * cv * (temp - tref);
+  }
+  double cold_pressure(double rho) const { return eos.bulk * (1.0 - rho0 / rho); }
+  double cold_energy(double rho) const
+  {
+    const double s = 1.0 - rho0 / rho;
+    return 0.5 * eos.bulk / rho0 * s * s;
+  }
+  // specific internal energy e = e_cold + C_V (T - T0)
+  double energy(double rho, double temp) const
+  {
+    return (eos.active ? cold_energy(rho) : 0.0) + cv * (temp - tref);
+  }
+  // longitudinal sound speed sqrt((K + 4 mu / 3) / rho)
+  double sound_speed(double rho) const;
+  // density of zero pressure at temperature T (thermal expansion, MODEL.md section 6)
+  double zero_pressure_density(double temp) const;
 };
 
 // parse the "keyword value ..." list of a pair_coeff I I line into a material
@@ -42,7 +86,6 @@ inline double interface_conductivity(InterfaceRule rule, double li, double lj, d
 }
 
 InterfaceRule parse_interface_rule(LAMMPS *lmp, const std::string &word);
-const char *interface_rule_name(InterfaceRule rule);
 
 }    // namespace Axisph
 }    // namespace LAMMPS_NS

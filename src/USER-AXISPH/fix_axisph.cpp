@@ -29,10 +29,15 @@ static constexpr double TWO_PI = 6.28318530717958647692;
 static constexpr double DEFAULT_KAPPA1 = 0.3;
 static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
+static constexpr double DEFAULT_RHO_LO = 0.5;
+static constexpr double DEFAULT_RHO_HI = 2.0;
 
 // per-atom custom properties of the state, in the order of the idx_* members
+// values per atom of the forward communication with mechanics (rho, T, S, v)
+static constexpr int NFORWARD = 7;
+
 // columns of the per-atom output array
-static constexpr int NPERATOM = 2;
+static constexpr int NPERATOM = 10;
 
 static const char *const STATE_NAMES[] = {"rho", "temp", "szz", "srr", "szr", "epsp", "epsdotp"};
 
@@ -58,27 +63,39 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   dtmax = 0.0;
   temp_init = DEFAULT_TEMP;
 
+  rho_lo = DEFAULT_RHO_LO;
+  rho_hi = DEFAULT_RHO_HI;
+
   int iarg = 5;
   while (iarg < narg) {
-    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string("fix axisph ") + arg[iarg], error);
     const std::string key = arg[iarg];
-    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (key == "kappa1") {
-      if (value <= 0.0 || value > 1.0) error->all(FLERR, "Fix axisph: kappa1 must be in (0,1], got {}", value);
-      kappa1 = value;
-    } else if (key == "kappa2") {
-      if (value <= 0.0 || value > 1.0) error->all(FLERR, "Fix axisph: kappa2 must be in (0,1], got {}", value);
-      kappa2 = value;
+    auto value = [&](int k) {
+      if (iarg + k >= narg) utils::missing_cmd_args(FLERR, "fix axisph " + key, error);
+      return utils::numeric(FLERR, arg[iarg + k], false, lmp);
+    };
+    if (key == "kappa1" || key == "kappa2") {
+      const double kappa = value(1);
+      if (kappa <= 0.0 || kappa > 1.0)
+        error->all(FLERR, "Fix axisph: {} must be in (0,1], got {}", key, kappa);
+      (key == "kappa1" ? kappa1 : kappa2) = kappa;
+      iarg += 2;
     } else if (key == "dtmax") {
-      if (value < 0.0) error->all(FLERR, "Fix axisph: dtmax must be >= 0, got {}", value);
-      dtmax = value;
+      dtmax = value(1);
+      if (dtmax < 0.0) error->all(FLERR, "Fix axisph: dtmax must be >= 0, got {}", dtmax);
+      iarg += 2;
     } else if (key == "temp") {
-      if (value <= 0.0) error->all(FLERR, "Fix axisph: temp must be > 0 K, got {}", value);
-      temp_init = value;
+      temp_init = value(1);
+      if (temp_init <= 0.0) error->all(FLERR, "Fix axisph: temp must be > 0 K, got {}", temp_init);
+      iarg += 2;
+    } else if (key == "rhoratio") {
+      rho_lo = value(1);
+      rho_hi = value(2);
+      if (rho_lo <= 0.0 || rho_lo >= 1.0 || rho_hi <= 1.0)
+        error->all(FLERR, "Fix axisph: rhoratio needs 0 < lo < 1 < hi, got {} {}", rho_lo, rho_hi);
+      iarg += 3;
     } else {
       error->all(FLERR, "Unknown fix axisph keyword: {}", key);
     }
-    iarg += 2;
   }
 
   if (domain->dimension != 2)
@@ -92,7 +109,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 8;
   global_freq = 1;
   extvector = 0;
-  comm_forward = 1;
+  comm_forward = NFORWARD;
   peratom_flag = 1;
   size_peratom_cols = NPERATOM;
   peratom_freq = 1;
@@ -117,7 +134,7 @@ FixAxisph::~FixAxisph()
 
 int FixAxisph::setmask()
 {
-  return PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ----------------------------------------------------------------------
@@ -168,6 +185,31 @@ double *FixAxisph::temperature() const
   return atom->dvector[idx_temp];
 }
 
+double *FixAxisph::stress_zz() const
+{
+  return atom->dvector[idx_szz];
+}
+
+double *FixAxisph::stress_rr() const
+{
+  return atom->dvector[idx_srr];
+}
+
+double *FixAxisph::stress_zr() const
+{
+  return atom->dvector[idx_szr];
+}
+
+double *FixAxisph::plastic_strain() const
+{
+  return atom->dvector[idx_epsp];
+}
+
+double *FixAxisph::plastic_rate() const
+{
+  return atom->dvector[idx_epsdotp];
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixAxisph::init()
@@ -202,7 +244,7 @@ void FixAxisph::init_state()
     if (!(mask[i] & groupbit)) continue;
     const auto &mat = pair->material(type[i]);
     if (temp[i] == 0.0) temp[i] = temp_init;
-    if (rho[i] == 0.0) rho[i] = mat.rho0;
+    if (rho[i] == 0.0) rho[i] = mat.zero_pressure_density(temp[i]);
     if (rmass[i] == 0.0) rmass[i] = rho[i] * area * (axisym ? x[i][0] : 1.0);
   }
   check_state();
@@ -238,22 +280,39 @@ void FixAxisph::check_state()
   double *rho = density();
   double *temp = temperature();
   double *rmass = atom->rmass;
+  double **x = atom->x;
+  double **v = atom->v;
   tagint *tag = atom->tag;
+  int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const bool mech = pair->mechanics_active();
+  const bigint step = update->ntimestep;
+  const double now = update->atime + (step - update->atimestep) * update->dt;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!std::isfinite(temp[i]) || temp[i] <= 0.0)
       error->one(FLERR,
-                 "Fix axisph: atom {} has temperature {} at step {} (t = {:.6g}); unstable "
-                 "conduction step? lower kappa2 (now {})",
-                 tag[i], temp[i], update->ntimestep, update->atime + (update->ntimestep - update->atimestep) * update->dt, kappa2);
-    if (!std::isfinite(rho[i]) || rho[i] <= 0.0)
-      error->one(FLERR, "Fix axisph: atom {} has density {} at step {}", tag[i], rho[i],
-                 update->ntimestep);
+                 "Fix axisph: atom {} has temperature {} at step {} (t = {:.6g}); the time step "
+                 "is too large (kappa1 = {}, kappa2 = {})",
+                 tag[i], temp[i], step, now, kappa1, kappa2);
     if (!(rmass[i] > 0.0))
       error->one(FLERR, "Fix axisph: atom {} has mass {} (must be > 0)", tag[i], rmass[i]);
+    const double ratio = rho[i] / pair->material(type[i]).rho0;
+    if (!std::isfinite(rho[i]) || (mech && (ratio < rho_lo || ratio > rho_hi)) || rho[i] <= 0.0)
+      error->one(FLERR,
+                 "Fix axisph: atom {} has density {} = {:.4g} rho0 at step {} (t = {:.6g}), outside "
+                 "rhoratio [{}, {}]: the run is unstable (lower kappa1 = {}) or over-compressed",
+                 tag[i], rho[i], ratio, step, now, rho_lo, rho_hi, kappa1);
+    if (!mech) continue;
+    if (!std::isfinite(v[i][0]) || !std::isfinite(v[i][1]) || !std::isfinite(x[i][0]) ||
+        !std::isfinite(x[i][1]))
+      error->one(FLERR, "Fix axisph: atom {} has a non-finite position or velocity at step {} "
+                 "(t = {:.6g}); lower kappa1 (now {})", tag[i], step, now, kappa1);
+    if (axisym && x[i][0] <= 0.0)
+      error->one(FLERR, "Fix axisph: atom {} crossed the axis (r = {}) at step {} (t = {:.6g})",
+                 tag[i], x[i][0], step, now);
   }
 }
 
@@ -262,8 +321,8 @@ void FixAxisph::check_state()
 void FixAxisph::setup_pre_force(int)
 {
   comm->forward_comm(this);
+  pair->compute_rates();
 }
-
 /* ---------------------------------------------------------------------- */
 
 void FixAxisph::setup(int)
@@ -278,23 +337,124 @@ void FixAxisph::setup(int)
 void FixAxisph::pre_force(int)
 {
   comm->forward_comm(this);
+  pair->compute_rates();
+  advance_state();
+  if (pair->mechanics_active()) comm->forward_comm(this);
 }
-
 /* ----------------------------------------------------------------------
    explicit update of the state with the rates of the pair style (eq. 9)
 ------------------------------------------------------------------------- */
 
 void FixAxisph::final_integrate()
 {
+  if (!pair->mechanics_active()) return;
+  const double dt = update->dt;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *temp = temperature();
+  const double *rmass = atom->rmass;
+  const double *avheat = pair->viscous_heating();
+  const int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dt / rmass[i];
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    temp[i] += dt * avheat[i] / pair->material(type[i]).cv;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   density, deviatoric stress and temperature from the rates of this step;
+   with the drift before and the kick after, the scheme is symplectic Euler
+   (x and the state advance with v^n, v with the forces of the new state)
+------------------------------------------------------------------------- */
+
+void FixAxisph::advance_state()
+{
   const double dt = update->dt;
   double *temp = temperature();
   const double *dtemp = pair->temperature_rate();
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const bool heat = pair->heat_active();
+  const bool mech = pair->mechanics_active();
 
-  if (pair->heat_active())
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) temp[i] += dt * dtemp[i];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (mech) update_mechanics(i, dt);
+    if (heat) temp[i] += dt * dtemp[i];
+  }
+}
+/* ----------------------------------------------------------------------
+   density, deviatoric stress (Jaumann rate, eq. 1), radial return to the
+   yield surface (eq. 2) and mechanical heating (eq. 9) of atom i
+------------------------------------------------------------------------- */
+
+void FixAxisph::update_mechanics(int i, double dt)
+{
+  const auto &mat = pair->material(atom->type[i]);
+  double &rho = density()[i];
+  double &temp = temperature()[i];
+  double &szz = stress_zz()[i];
+  double &srr = stress_rr()[i];
+  double &szr = stress_zr()[i];
+  double &epsp = plastic_strain()[i];
+  double &epsdotp = plastic_rate()[i];
+  const double *e = pair->strain_rate()[i];
+  const double ezz = e[0], err = e[1], ett = e[2], ezr = e[3], wzr = e[4];
+  const double div = ezz + err + ett;
+  const double mu = mat.shear;
+  const double szz0 = szz, srr0 = srr, szr0 = szr;
+
+  if (mu > 0.0) {
+    szz += dt * (2.0 * mu * (ezz - div / 3.0) + 2.0 * wzr * szr0);
+    srr += dt * (2.0 * mu * (err - div / 3.0) - 2.0 * wzr * szr0);
+    szr += dt * (2.0 * mu * ezr + wzr * (srr0 - szz0));
+
+    const double stt = -(szz + srr);
+    const double sigeq = sqrt(1.5 * (szz * szz + srr * srr + stt * stt + 2.0 * szr * szr));
+    const double yield = mat.strength.yield(epsp, epsdotp, temp);
+    if (sigeq > yield) {
+      const double scale = (sigeq > 0.0) ? yield / sigeq : 0.0;
+      szz *= scale;
+      srr *= scale;
+      szr *= scale;
+      const double deps = (sigeq - yield) / (3.0 * mu);
+      epsp += deps;
+      epsdotp = deps / dt;
+    } else {
+      epsdotp = 0.0;
+    }
+  }
+
+  // heating by the thermal pressure and the deviatoric stress power, with the
+  // stress averaged over the step (exact work for elastic loading); the viscous
+  // heating is added with the forces:  C_V dT/dt = p_T rho_dot / rho^2 + S : eps_dot / rho
+  const double mzz = 0.5 * (szz + szz0), mrr = 0.5 * (srr + srr0), mzr = 0.5 * (szr + szr0);
+  const double power = mzz * ezz + mrr * err - (mzz + mrr) * ett + 2.0 * mzr * ezr;
+  temp += dt * (power / (rho * mat.cv) - mat.eos.gamma * (temp - mat.tref) * div);
+  rho *= 1.0 - dt * div;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixAxisph::initial_integrate(int)
+{
+  if (!pair->mechanics_active()) return;
+  const double dt = update->dt;
+  double **x = atom->x;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) {
+      x[i][0] += dt * v[i][0];
+      x[i][1] += dt * v[i][1];
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -313,11 +473,35 @@ void FixAxisph::fill_peratom()
 {
   const double *dtemp = pair->temperature_rate();
   const double *wsum = pair->shepard_sum();
+  const double *rho = density();
+  const double *temp = temperature();
+  const double *szz = stress_zz();
+  const double *srr = stress_rr();
+  const double *szr = stress_zr();
+  const double *epsp = plastic_strain();
+  const double *epsdotp = plastic_rate();
+  const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const bool heat = pair->heat_active();
+  const bool mech = pair->mechanics_active();
+
   for (int i = 0; i < nlocal; i++) {
-    peratom[i][0] = heat ? dtemp[i] : 0.0;
-    peratom[i][1] = wsum[i];
+    const auto &mat = pair->material(type[i]);
+    double *out = peratom[i];
+    out[0] = heat ? dtemp[i] : 0.0;
+    out[1] = wsum[i];
+    const double p = mech ? mat.pressure(rho[i], temp[i]) : 0.0;
+    const double stt = -(szz[i] + srr[i]);
+    out[2] = p;
+    out[3] = szz[i] - p;
+    out[4] = srr[i] - p;
+    out[5] = stt - p;
+    out[6] = szr[i];
+    out[7] = sqrt(1.5 * (szz[i] * szz[i] + srr[i] * srr[i] + stt * stt + 2.0 * szr[i] * szr[i]));
+    out[8] = mat.energy(rho[i], temp[i]);
+    out[9] = (mat.strength.kind == Axisph::Strength::ELASTIC)
+        ? 0.0
+        : mat.strength.yield(epsp[i], epsdotp[i], temp[i]);
   }
 }
 
@@ -369,26 +553,31 @@ void FixAxisph::update_timestep()
 {
   const double h = pair->smoothing_length();
   double *rho = density();
+  double **v = atom->v;
   int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double big = std::numeric_limits<double>::max();
+  const bool mech = pair->mechanics_active();
 
-  double tau2_local = big;
-  if (pair->heat_active()) {
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const auto &mat = pair->material(type[i]);
-      if (mat.conduction.active())
-        tau2_local = std::min(tau2_local, h * h * rho[i] * mat.cv / mat.conduction.lambda);
+  double local[2] = {big, big};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const auto &mat = pair->material(type[i]);
+    if (mech) {
+      const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]);
+      local[0] = std::min(local[0], h / (speed + mat.sound_speed(rho[i])));
     }
+    if (pair->heat_active() && mat.conduction.active())
+      local[1] = std::min(local[1], h * h * rho[i] * mat.cv / mat.conduction.lambda);
   }
-  double tau2_all;
-  MPI_Allreduce(&tau2_local, &tau2_all, 1, MPI_DOUBLE, MPI_MIN, world);
-  tau2 = (tau2_all < big) ? kappa2 * tau2_all : 0.0;
-  tau1 = 0.0;
+  double all[2];
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  tau1 = (all[0] < big) ? kappa1 * all[0] : 0.0;
+  tau2 = (all[1] < big) ? kappa2 * all[1] : 0.0;
 
   double dt = big;
+  if (tau1 > 0.0) dt = std::min(dt, tau1);
   if (tau2 > 0.0) dt = std::min(dt, tau2);
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (dt == big) {
@@ -421,7 +610,7 @@ int FixAxisph::modify_param(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    global energies of the group; per radian masses are summed over 2 pi r
-   ke = sum m v^2 / 2, ie = sum m e with e = C_V (T - T0), heat = sum m C_V T
+   ke = sum m v^2 / 2, ie = sum m e with e = e_cold + C_V (T - T0), heat = sum m C_V T
 ------------------------------------------------------------------------- */
 
 void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
@@ -437,7 +626,7 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
     if (!(mask[i] & groupbit)) continue;
     const auto &mat = pair->material(type[i]);
     local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
-    local[1] += rmass[i] * mat.cv * (temp[i] - mat.tref);
+    local[1] += rmass[i] * mat.energy(density()[i], temp[i]);
     local[2] += rmass[i] * mat.cv * temp[i];
   }
   double all[3];
@@ -473,12 +662,43 @@ double FixAxisph::compute_vector(int n)
 int FixAxisph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   double *temp = temperature();
-  for (int i = 0; i < n; i++) buf[i] = temp[list[i]];
-  return n;
+  if (!pair->mechanics_active()) {
+    for (int i = 0; i < n; i++) buf[i] = temp[list[i]];
+    return n;
+  }
+  double *rho = density(), *szz = stress_zz(), *srr = stress_rr(), *szr = stress_zr();
+  double **v = atom->v;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    buf[m++] = rho[i];
+    buf[m++] = temp[i];
+    buf[m++] = szz[i];
+    buf[m++] = srr[i];
+    buf[m++] = szr[i];
+    buf[m++] = v[i][0];
+    buf[m++] = v[i][1];
+  }
+  return m;
 }
 
 void FixAxisph::unpack_forward_comm(int n, int first, double *buf)
 {
   double *temp = temperature();
-  for (int i = 0; i < n; i++) temp[first + i] = buf[i];
+  if (!pair->mechanics_active()) {
+    for (int i = 0; i < n; i++) temp[first + i] = buf[i];
+    return;
+  }
+  double *rho = density(), *szz = stress_zz(), *srr = stress_rr(), *szr = stress_zr();
+  double **v = atom->v;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho[i] = buf[m++];
+    temp[i] = buf[m++];
+    szz[i] = buf[m++];
+    srr[i] = buf[m++];
+    szr[i] = buf[m++];
+    v[i][0] = buf[m++];
+    v[i][1] = buf[m++];
+  }
 }

@@ -24,6 +24,7 @@ class FixAxisph : public Fix {
   void init() override;
   void setup_pre_force(int) override;
   void setup(int) override;
+  void initial_integrate(int) override;
   void pre_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
@@ -38,6 +39,11 @@ class FixAxisph : public Fix {
   // per-atom state owned by this fix, valid for owned and ghost atoms
   double *density() const;
   double *temperature() const;
+  double *stress_zz() const;
+  double *stress_rr() const;
+  double *stress_zr() const;
+  double *plastic_strain() const;
+  double *plastic_rate() const;
 
   bool axisymmetric() const { return axisym; }
   double spacing() const { return dx; }
@@ -48,6 +54,7 @@ class FixAxisph : public Fix {
   int axisym;        // 1 = axisymmetric (x = r, y = z), 0 = planar
   double dx;         // lattice spacing, sets the particle area and h
   double kappa1, kappa2, dtmax;
+  double rho_lo, rho_hi;    // allowed range of rho / rho0
   double temp_init;    // temperature given to atoms without one
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp;
   double tau1, tau2;
@@ -61,6 +68,8 @@ class FixAxisph : public Fix {
   void update_timestep();
   void check_conduction_step();
   void fill_peratom();
+  void advance_state();
+  void update_mechanics(int i, double dt);
   void sum_energies(double &, double &, double &) const;
 };
 

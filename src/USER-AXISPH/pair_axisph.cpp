@@ -29,26 +29,36 @@ using namespace Axisph;
 // regularisation of the conduction sum: r^2 + eta h^2 (eq. 10)
 static constexpr double DEFAULT_ETA = 0.01;
 static constexpr double DEFAULT_HFAC = 2.0;
+static constexpr double DEFAULT_AV_ALPHA = 1.0;
+static constexpr double DEFAULT_AV_BETA = 2.0;
+static constexpr double DEFAULT_AV_EPS = 0.01;
+static constexpr int NSUM = 8;    // columns of msum
 
 /* ---------------------------------------------------------------------- */
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
-    vol(nullptr), wsum(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), comm_array(nullptr)
+    vol(nullptr), wsum(nullptr), wbody(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
   restartinfo = 0;
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
   comm_forward = 1;
-  comm_reverse = 1;
+  comm_reverse = NSUM;
   hfac = DEFAULT_HFAC;
   eta = DEFAULT_ETA;
   eta_correct = 1;
   gscale = 1.0;
   heat_form = CONSERVATIVE;
+  momentum_form = CONSERVATIVE;
   default_rule = InterfaceRule::HARMONIC;
   heat_flag = 0;
+  mech_flag = 0;
+  av_alpha = DEFAULT_AV_ALPHA;
+  av_beta = DEFAULT_AV_BETA;
+  av_eps = DEFAULT_AV_EPS;
   axisym = 1;
   static_positions = 0;
   weights_step = -1;
@@ -70,9 +80,15 @@ PairAxisph::~PairAxisph()
   }
   memory->destroy(vol);
   memory->destroy(wsum);
+  memory->destroy(wbody);
   memory->destroy(qdot);
   memory->destroy(qrate);
   memory->destroy(dtemp);
+  memory->destroy(press);
+  memory->destroy(csound);
+  memory->destroy(msum);
+  memory->destroy(strain);
+  memory->destroy(avheat);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -104,32 +120,53 @@ void PairAxisph::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
-    if (iarg + 1 >= narg)
-      utils::missing_cmd_args(FLERR, std::string("pair_style axisph ") + arg[iarg], error);
     const std::string key = arg[iarg];
+    auto word = [&](int k) -> std::string {
+      if (iarg + k >= narg) utils::missing_cmd_args(FLERR, "pair_style axisph " + key, error);
+      return arg[iarg + k];
+    };
+    auto value = [&](int k) { return utils::numeric(FLERR, word(k), false, lmp); };
+    auto form = [&]() {
+      const std::string name = word(1);
+      if (name == "conservative") return CONSERVATIVE;
+      if (name != "shepard")
+        error->all(FLERR, "Pair style axisph: {} must be conservative or shepard, got {}", key,
+                   name);
+      return SHEPARD;
+    };
+
     if (key == "hfac") {
-      hfac = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      hfac = value(1);
       if (hfac <= 0.0) error->all(FLERR, "Pair style axisph: hfac must be > 0, got {}", hfac);
+      iarg += 2;
     } else if (key == "heatflux") {
-      const std::string form = arg[iarg + 1];
-      if (form == "conservative")
-        heat_form = CONSERVATIVE;
-      else if (form == "shepard")
-        heat_form = SHEPARD;
-      else
-        error->all(FLERR, "Pair style axisph: heatflux must be conservative or shepard, got {}",
-                   form);
+      heat_form = form();
+      iarg += 2;
+    } else if (key == "momentum") {
+      momentum_form = form();
+      iarg += 2;
     } else if (key == "eta") {
-      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      eta = value(1);
       if (eta < 0.0) error->all(FLERR, "Pair style axisph: eta must be >= 0, got {}", eta);
+      iarg += 2;
     } else if (key == "etacorr") {
-      eta_correct = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      eta_correct = utils::logical(FLERR, word(1), false, lmp);
+      iarg += 2;
+    } else if (key == "viscosity") {
+      av_alpha = value(1);
+      av_beta = value(2);
+      av_eps = value(3);
+      if (av_alpha < 0.0 || av_beta < 0.0 || av_eps <= 0.0)
+        error->all(FLERR,
+                   "Pair style axisph: viscosity needs alpha, beta >= 0 and eps > 0, got {} {} {}",
+                   av_alpha, av_beta, av_eps);
+      iarg += 4;
     } else if (key == "interface") {
-      default_rule = parse_interface_rule(lmp, arg[iarg + 1]);
+      default_rule = parse_interface_rule(lmp, word(1));
+      iarg += 2;
     } else {
       error->all(FLERR, "Unknown pair_style axisph keyword: {}", key);
     }
-    iarg += 2;
   }
 }
 
@@ -203,11 +240,20 @@ void PairAxisph::init_style()
   gscale = eta_correct ? 1.0 / kernel.conduction_moment(eta) : 1.0;
 
   heat_flag = 0;
-  for (int i = 1; i <= atom->ntypes; i++)
+  int neos = 0;
+  for (int i = 1; i <= atom->ntypes; i++) {
     if (mat[i].conduction.active()) heat_flag = 1;
+    if (mat[i].eos.active) neos++;
+  }
+  if (neos > 0 && neos < atom->ntypes)
+    error->all(FLERR, "Pair style axisph: {} of {} materials have an equation of state; "
+               "give every material one (keyword eos) or none (heat only)", neos, atom->ntypes);
+  const int mech_was = mech_flag;
+  mech_flag = (neos > 0) ? 1 : 0;
+  if (mech_flag != mech_was) nmax = 0;
 
   // kernel sums can be kept between steps only if no fix moves atoms
-  static_positions = 1;
+  static_positions = mech_flag ? 0 : 1;
   for (const auto &ifix : modify->get_fix_list())
     if (ifix->time_integrate && ifix != fix) static_positions = 0;
   weights_step = -1;
@@ -245,14 +291,28 @@ void PairAxisph::grow_work_arrays()
   nmax = atom->nmax;
   memory->destroy(vol);
   memory->destroy(wsum);
+  memory->destroy(wbody);
   memory->destroy(qdot);
   memory->destroy(qrate);
   memory->destroy(dtemp);
+  memory->destroy(press);
+  memory->destroy(csound);
+  memory->destroy(msum);
+  memory->destroy(strain);
+  memory->destroy(avheat);
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
+  memory->create(wbody, nmax, "pair:wbody");
   memory->create(qdot, nmax, "pair:qdot");
   memory->create(qrate, nmax, "pair:qrate");
   memory->create(dtemp, nmax, "pair:dtemp");
+  if (mech_flag) {
+    memory->create(press, nmax, "pair:press");
+    memory->create(csound, nmax, "pair:csound");
+    memory->create(msum, nmax, NSUM, "pair:msum");
+    memory->create(strain, nmax, 5, "pair:strain");
+    memory->create(avheat, nmax, "pair:avheat");
+  }
   weights_step = -1;
 }
 
@@ -261,23 +321,316 @@ void PairAxisph::grow_work_arrays()
 void PairAxisph::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (mech_flag) compute_forces();
+}
+
+/* ----------------------------------------------------------------------
+   the rates that change the state: kernel sums, strain rates and spin
+   (mechanics) and the conduction sums; called by fix axisph before forces
+------------------------------------------------------------------------- */
+
+void PairAxisph::compute_rates()
+{
   grow_work_arrays();
   if (!weights_current()) compute_weights();
-
+  if (mech_flag) compute_kinematics();
   if (!heat_flag) return;
 
-  // the conduction rates depend on positions only: evaluate them with the kernel sums
-  const int rate = (weights_step == update->ntimestep) ? 1 : 0;
-  const int form = 4 * axisym + 2 * (heat_form == CONSERVATIVE) + rate;
-  switch (form) {
-    case 0: compute_heat<0, 0, 0>(); break;
-    case 1: compute_heat<0, 0, 1>(); break;
-    case 2: compute_heat<0, 1, 0>(); break;
-    case 3: compute_heat<0, 1, 1>(); break;
-    case 4: compute_heat<1, 0, 0>(); break;
-    case 5: compute_heat<1, 0, 1>(); break;
-    case 6: compute_heat<1, 1, 0>(); break;
-    default: compute_heat<1, 1, 1>(); break;
+  // in a static scene the conduction weights are kept with the kernel sums
+  if (weights_step != update->ntimestep && static_positions) {
+    apply_stencil();
+  } else {
+    const int form = 4 * axisym + 2 * (heat_form == CONSERVATIVE) + static_positions;
+    switch (form) {
+      case 0: compute_heat<0, 0, 0>(); break;
+      case 1: compute_heat<0, 0, 1>(); break;
+      case 2: compute_heat<0, 1, 0>(); break;
+      case 3: compute_heat<0, 1, 1>(); break;
+      case 4: compute_heat<1, 0, 0>(); break;
+      case 5: compute_heat<1, 0, 1>(); break;
+      case 6: compute_heat<1, 1, 0>(); break;
+      default: compute_heat<1, 1, 1>(); break;
+    }
+  }
+  finish_heat();
+}
+
+/* ----------------------------------------------------------------------
+   one interaction of particle a with a neighbour b (or b's mirror image):
+   separation r_a - r_b = (dr, dz), velocity difference v_b - v_a = (dvr, dvz),
+   combined stresses (szz, srr, szr), weight piw of the artificial viscosity,
+   averages cbar, rhobar of the sound speed and the density
+------------------------------------------------------------------------- */
+
+namespace {
+struct Terms {
+  double w, wr, wz;    // kernel and grad_a w
+  double bz, br;       // (stresses + piw Pi) . grad_a w  (eq. 9)
+  double heat;         // piw Pi (v_b - v_a) . grad_a w / 2, work of the artificial viscosity
+};
+
+struct Viscosity {
+  double alpha, beta, eps, h;
+};
+
+template <int FORCES>
+inline Terms interaction(const Axisph::CubicSpline2D &kernel, const Viscosity &av, double dr,
+                         double dz, double dvr, double dvz, double szz, double srr, double szr,
+                         double piw, double cbar, double rhobar)
+{
+  Terms t;
+  const double rsq = dr * dr + dz * dz;
+  double fdr;
+  kernel.eval(sqrt(rsq), t.w, fdr);
+  t.wr = fdr * dr;
+  t.wz = fdr * dz;
+  if (!FORCES) return t;
+
+  // eq. 10: only approaching pairs, (v_b - v_a) . (r_b - r_a) < 0
+  double pi = 0.0;
+  const double vdotr = -(dvr * dr + dvz * dz);
+  if (vdotr < 0.0) {
+    const double mu = av.h * vdotr / (rsq + av.eps * av.h * av.h);
+    pi = piw * (av.alpha * cbar * mu - av.beta * mu * mu) * rhobar;
+  }
+  t.bz = (szz + pi) * t.wz + szr * t.wr;
+  t.br = szr * t.wz + (srr + pi) * t.wr;
+  t.heat = 0.5 * pi * (dvr * t.wr + dvz * t.wz);
+  return t;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   strain rates and spin of eq. 9 from the current velocities
+------------------------------------------------------------------------- */
+
+void PairAxisph::compute_kinematics()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
+
+  const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
+  if (form == 0) mechanics_pairs<0, 0, 0>();
+  else if (form == 1) mechanics_pairs<0, 1, 0>();
+  else if (form == 2) mechanics_pairs<1, 0, 0>();
+  else mechanics_pairs<1, 1, 0>();
+
+  if (force->newton_pair) communicate(msum[0], true, NSUM);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const bool conserve = (momentum_form == CONSERVATIVE);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double *sum = msum[i];
+    const double winv = conserve ? 1.0 : 1.0 / wbody[i];
+    strain[i][0] = sum[0] * winv;
+    strain[i][1] = sum[1] * winv;
+    strain[i][2] = axisym ? v[i][0] / x[i][0] : 0.0;
+    strain[i][3] = 0.5 * (sum[2] + sum[3]) * winv;
+    strain[i][4] = 0.5 * (sum[2] - sum[3]) * winv;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   momentum of eq. 9 with the contact rules of eqs. 12-16, from the state
+   the fix has just advanced
+------------------------------------------------------------------------- */
+
+void PairAxisph::compute_forces()
+{
+  double **x = atom->x;
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *rho = fix->density();
+  const double *temp = fix->temperature();
+
+  for (int i = 0; i < nall; i++) {
+    const Material &m = mat[type[i]];
+    vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
+    press[i] = m.pressure(rho[i], temp[i]);
+    csound[i] = m.sound_speed(rho[i]);
+    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
+  }
+
+  const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
+  if (form == 0) mechanics_pairs<0, 0, 1>();
+  else if (form == 1) mechanics_pairs<0, 1, 1>();
+  else if (form == 2) mechanics_pairs<1, 0, 1>();
+  else mechanics_pairs<1, 1, 1>();
+
+  if (force->newton_pair) communicate(msum[0], true, NSUM);
+  finish_forces();
+}
+
+/* ----------------------------------------------------------------------
+   CONSERVE = 1: the pair terms of particle i carry the weight
+     N_ij = 2 / (W_i + W_j) and the stresses enter as r_i sig_i + r_j sig_j,
+     a_i = (1/(rho_i r_i)) sum_j S_j N_ij (r_i sig_i + r_j sig_j + rbar Pi) . grad_i w
+           - sig_tt,i / (rho_i r_i) e_r,
+     eps_i = sum_j S_j N_ij (v_j - v_i) grad_i w:
+     the force is the exact adjoint of the strain rate, so kinetic plus
+     internal energy is conserved; a mirror image at -r_j carries -r_j (odd
+     extension of r sig), which keeps uniform states exact up to the axis
+   CONSERVE = 0: the paper's eq. 9, sig_i + sig_j, divided by W_i (W~_i for
+     the force) afterwards, with the hoop terms added
+------------------------------------------------------------------------- */
+
+template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *type = atom->type;
+  const double *rho = fix->density();
+  const double *szz = fix->stress_zz();
+  const double *srr = fix->stress_rr();
+  const double *szr = fix->stress_zr();
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double cut = kernel.cut, cutsq_k = kernel.cutsq;
+  const Viscosity av{av_alpha, av_beta, av_eps, kernel.h};
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  // contributions to atom a from a neighbour (or image) of weighted area sb; contact
+  // pairs carry only the force of eq. 12, and only if it pushes a away from b (eq. 15)
+  auto add = [&](int a, double sb, const Terms &t, double dvr, double dvz, int is_contact,
+                 double sign) {
+    double *sum = msum[a];
+    if (!FORCES) {
+      if (is_contact) return;
+      sum[0] += sb * dvz * t.wz;
+      sum[1] += sb * dvr * t.wr;
+      sum[2] += sb * dvz * t.wr;
+      sum[3] += sb * dvr * t.wz;
+      return;
+    }
+    if (is_contact) sum[7] += sb * t.w;
+    sum[4] += sign * sb * t.bz;
+    sum[5] += sign * sb * t.br;
+    sum[6] += sb * t.heat;
+  };
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1];
+    const double ri = CONSERVE && AXISYM ? xi : 1.0;
+    const double vri = v[i][0], vzi = v[i][1];
+    const double pi = press[i];
+    const double sgzz_i = szz[i] - pi, sgrr_i = srr[i] - pi, sgzr_i = szr[i];
+    const double *wnorm = CONSERVE ? wbody : nullptr;
+
+    // the particle's own mirror image
+    if (AXISYM && 2.0 * xi < cut) {
+      const double n = CONSERVE ? 1.0 / wnorm[i] : 1.0;
+      const Terms t = CONSERVE
+          ? interaction<FORCES>(kernel, av, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0.0, 0.0, 2.0 * xi * sgzr_i,
+                        xi, csound[i], rho[i])
+          : interaction<FORCES>(kernel, av, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 2.0 * sgzz_i, 2.0 * sgrr_i,
+                        0.0, 1.0, csound[i], rho[i]);
+      add(i, n * vol[i], t, -2.0 * vri, 0.0, 0, 1.0);
+    }
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double xj = x[j][0];
+      const double dr = xi - xj, dz = yi - x[j][1];
+      if (dr * dr + dz * dz >= cutsq_k) continue;
+      const int is_contact = contact[itype][type[j]];
+      const double rj = CONSERVE && AXISYM ? xj : 1.0;
+      const double pj = press[j];
+      const double sgzz_j = szz[j] - pj, sgrr_j = srr[j] - pj, sgzr_j = szr[j];
+      const double cbar = 0.5 * (csound[i] + csound[j]);
+      const double rhobar = 0.5 * (rho[i] + rho[j]);
+      const double dvr = v[j][0] - vri, dvz = v[j][1] - vzi;
+      const bool jown = newton_pair || j < nlocal;
+      double n = 1.0;
+      if (CONSERVE) n = is_contact ? 2.0 / (wsum[i] + wsum[j]) : 2.0 / (wnorm[i] + wnorm[j]);
+      const double piw = 0.5 * (ri + rj);
+
+      const Terms t = interaction<FORCES>(kernel, av, dr, dz, dvr, dvz, ri * sgzz_i + rj * sgzz_j,
+                                  ri * sgrr_i + rj * sgrr_j, ri * sgzr_i + rj * sgzr_j, piw, cbar,
+                                  rhobar);
+      if (!is_contact || (FORCES && dr * t.br + dz * t.bz > 0.0)) {
+        add(i, n * vol[j], t, dvr, dvz, is_contact, 1.0);
+        if (jown) add(j, n * vol[i], t, dvr, dvz, is_contact, -1.0);
+      }
+
+      // mirror images: of j seen by i and of i seen by j, with v_r and sig_zr reversed
+      if (AXISYM && xi + xj < cut) {
+        const double sx = xi + xj;
+        if (sx * sx + dz * dz < cutsq_k) {
+          // image weights: -r (CONSERVE) or 1
+          const double mi = CONSERVE ? -xi : 1.0, mj = CONSERVE ? -xj : 1.0;
+          const double mvr = -v[j][0] - vri;
+          const Terms ti = interaction<FORCES>(kernel, av, sx, dz, mvr, dvz, ri * sgzz_i + mj * sgzz_j,
+                                       ri * sgrr_i + mj * sgrr_j, ri * sgzr_i - mj * sgzr_j, piw,
+                                       cbar, rhobar);
+          if (!is_contact || (FORCES && sx * ti.br + dz * ti.bz > 0.0))
+            add(i, n * vol[j], ti, mvr, dvz, is_contact, 1.0);
+          if (jown) {
+            const Terms tj = interaction<FORCES>(kernel, av, sx, -dz, mvr, -dvz, rj * sgzz_j + mi * sgzz_i,
+                                         rj * sgrr_j + mi * sgrr_i, rj * sgzr_j - mi * sgzr_i,
+                                         piw, cbar, rhobar);
+            if (!is_contact || (FORCES && sx * tj.br - dz * tj.bz > 0.0))
+              add(j, n * vol[i], tj, mvr, -dvz, is_contact, 1.0);
+          }
+        }
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   complete the force sums: accelerations (stored as forces in f) and the
+   viscous heating of the owned atoms
+------------------------------------------------------------------------- */
+
+void PairAxisph::finish_forces()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const double *rho = fix->density();
+  const double *szz = fix->stress_zz();
+  const double *srr = fix->stress_rr();
+  const double *szr = fix->stress_zr();
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const bool conserve = (momentum_form == CONSERVATIVE);
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double *sum = msum[i];
+    const double rr = 1.0 / (rho[i] * (axisym ? x[i][0] : 1.0));
+    const double fscale = conserve ? rr : 1.0 / ((wbody[i] + sum[7]) * rho[i]);
+    avheat[i] = sum[6] * fscale;
+
+    double az = sum[4] * fscale;
+    double ar = sum[5] * fscale;
+    if (axisym) {
+      const double stt = -(szz[i] + srr[i]);
+      if (conserve) {
+        // -sig_tt / (rho r); the other hoop terms are part of the r-weighted sum
+        ar -= (stt - press[i]) * rr;
+      } else {
+        // sig_zr / (rho r) and (sig_rr - sig_tt) / (rho r) (eq. 9)
+        az += szr[i] * rr;
+        ar += (srr[i] - stt) * rr;
+      }
+    }
+    f[i][0] += rmass[i] * ar;
+    f[i][1] += rmass[i] * az;
   }
 }
 
@@ -299,6 +652,7 @@ bool PairAxisph::weights_current() const
 void PairAxisph::compute_weights()
 {
   double **x = atom->x;
+  const int *type = atom->type;
   const double *rmass = atom->rmass;
   const double *rho = fix->density();
   const int nlocal = atom->nlocal;
@@ -308,7 +662,7 @@ void PairAxisph::compute_weights()
 
   for (int i = 0; i < nall; i++) {
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
-    wsum[i] = 0.0;
+    wsum[i] = wbody[i] = 0.0;
   }
 
   const int inum = list->inum;
@@ -319,9 +673,11 @@ void PairAxisph::compute_weights()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int *contact_i = contact[type[i]];
     const double xi = x[i][0], yi = x[i][1];
     double wi = w0 * vol[i];
     if (axisym && 2.0 * xi < cut) wi += kernel.value(2.0 * xi) * vol[i];
+    double wbi = wi;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -337,14 +693,24 @@ void PairAxisph::compute_weights()
         const double rsqm = sx * sx + dely * dely;
         if (rsqm < cutsq_k) w += kernel.value(sqrt(rsqm));
       }
+      const bool jown = newton_pair || j < nlocal;
       wi += w * vol[j];
-      if (newton_pair || j < nlocal) wsum[j] += w * vol[i];
+      if (jown) wsum[j] += w * vol[i];
+      if (!contact_i[type[j]]) {
+        wbi += w * vol[j];
+        if (jown) wbody[j] += w * vol[i];
+      }
     }
     wsum[i] += wi;
+    wbody[i] += wbi;
   }
 
-  if (newton_pair) communicate(wsum, true);
+  if (newton_pair) {
+    communicate(wsum, true);
+    communicate(wbody, true);
+  }
   communicate(wsum, false);
+  if (mech_flag) communicate(wbody, false);
   weights_step = update->ntimestep;
 }
 
@@ -360,12 +726,11 @@ void PairAxisph::compute_weights()
    (conduction_moment) unless etacorr no, so that the effective conductivity is lam
 ------------------------------------------------------------------------- */
 
-template <int AXISYM, int CONSERVE, int RATE> void PairAxisph::compute_heat()
+template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
 {
   double **x = atom->x;
   const int *type = atom->type;
   const double *temp = fix->temperature();
-  const double *rho = fix->density();
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
@@ -373,14 +738,18 @@ template <int AXISYM, int CONSERVE, int RATE> void PairAxisph::compute_heat()
   const double etah2 = eta * kernel.h * kernel.h;
   const double gs = -2.0 * gscale;
 
-  for (int i = 0; i < nall; i++) qdot[i] = 0.0;
-  if (RATE)
-    for (int i = 0; i < nall; i++) qrate[i] = 0.0;
+  for (int i = 0; i < nall; i++) qdot[i] = qrate[i] = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  if (STORE) {
+    bigint npairs = 0;
+    for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
+    stencil.assign(2 * npairs, 0.0);
+  }
+  double *weight = stencil.data();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -399,7 +768,10 @@ template <int AXISYM, int CONSERVE, int RATE> void PairAxisph::compute_heat()
       const double delx = xi - xj;
       const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
-      if (rsq >= cutsq_k) continue;
+      if (rsq >= cutsq_k) {
+        if (STORE) weight += 2;
+        continue;
+      }
       const int jtype = type[j];
 
       // weights of the direct pair and, next to the axis, of the partner's mirror image
@@ -448,74 +820,135 @@ template <int AXISYM, int CONSERVE, int RATE> void PairAxisph::compute_heat()
       const double ai = li * vol[j] * gi, aj = lj * vol[i] * gj;
       const double dtij = temp[j] - ti;
       qi += ai * dtij;
-      if (newton_pair || j < nlocal) qdot[j] -= aj * dtij;
-      if (RATE) {
-        ri += fabs(ai);
-        if (newton_pair || j < nlocal) qrate[j] += fabs(aj);
+      ri += fabs(ai);
+      if (newton_pair || j < nlocal) {
+        qdot[j] -= aj * dtij;
+        qrate[j] += fabs(aj);
+      }
+      if (STORE) {
+        weight[0] = ai;
+        weight[1] = aj;
+        weight += 2;
       }
     }
     qdot[i] += qi;
-    if (RATE) qrate[i] += ri;
+    qrate[i] += ri;
   }
+  rate_step = update->ntimestep;
+}
 
-  if (newton_pair) {
-    communicate(qdot, true);
-    if (RATE) communicate(qrate, true);
+/* ----------------------------------------------------------------------
+   conduction sums with the pair weights stored by compute_heat<..., 1>
+------------------------------------------------------------------------- */
+
+void PairAxisph::apply_stencil()
+{
+  const double *temp = fix->temperature();
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  for (int i = 0; i < nall; i++) qdot[i] = 0.0;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const double *weight = stencil.data();
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double ti = temp[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double qi = 0.0;
+    for (int jj = 0; jj < jnum; jj++, weight += 2) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dtij = temp[j] - ti;
+      qi += weight[0] * dtij;
+      if (newton_pair || j < nlocal) qdot[j] -= weight[1] * dtij;
+    }
+    qdot[i] += qi;
   }
+}
 
-  // dT_i/dt = q_i / (rho_i C_V); the rate of atom i is the sum of its weights, scaled alike
-  rate_max = 0.0;
-  rate_tag = 0;
+/* ----------------------------------------------------------------------
+   complete the conduction sums: dT_i/dt = q_i / (rho_i C_V); the rate of
+   atom i, sum_j |a_ij|, is scaled alike where it was evaluated
+------------------------------------------------------------------------- */
+
+void PairAxisph::finish_heat()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
   const tagint *tag = atom->tag;
+  const double *rho = fix->density();
+  const bool rate = (rate_step == update->ntimestep);
+
+  if (force->newton_pair) {
+    communicate(qdot, true);
+    if (rate) communicate(qrate, true);
+  }
+
+  if (rate) {
+    rate_max = 0.0;
+    rate_tag = 0;
+  }
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     double scale = 1.0 / (rho[i] * mat[type[i]].cv);
-    if (CONSERVE && AXISYM) scale /= x[i][0];
-    if (!CONSERVE) scale /= wsum[i];
+    if (heat_form == CONSERVATIVE && axisym) scale /= x[i][0];
+    if (heat_form == SHEPARD) scale /= wsum[i];
     dtemp[i] = qdot[i] * scale;
-    if (RATE) {
-      qrate[i] *= scale;
-      if (qrate[i] > rate_max) {
-        rate_max = qrate[i];
-        rate_tag = tag[i];
-      }
+    if (rate && qrate[i] * scale > rate_max) {
+      rate_max = qrate[i] * scale;
+      rate_tag = tag[i];
     }
   }
-  if (RATE) rate_step = update->ntimestep;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairAxisph::communicate(double *array, bool reverse)
+void PairAxisph::communicate(double *array, bool reverse, int stride)
 {
   comm_array = array;
+  comm_stride = stride;
   if (reverse)
-    comm->reverse_comm(this);
+    comm->reverse_comm(this, stride);
   else
-    comm->forward_comm(this);
+    comm->forward_comm(this, stride);
   comm_array = nullptr;
 }
 
 int PairAxisph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  for (int i = 0; i < n; i++) buf[i] = comm_array[list[i]];
-  return n;
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < comm_stride; k++) buf[m++] = comm_array[comm_stride * list[i] + k];
+  return m;
 }
 
 void PairAxisph::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int i = 0; i < n; i++) comm_array[first + i] = buf[i];
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < comm_stride; k++) comm_array[comm_stride * i + k] = buf[m++];
 }
 
 int PairAxisph::pack_reverse_comm(int n, int first, double *buf)
 {
-  for (int i = 0; i < n; i++) buf[i] = comm_array[first + i];
-  return n;
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < comm_stride; k++) buf[m++] = comm_array[comm_stride * i + k];
+  return m;
 }
 
 void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  for (int i = 0; i < n; i++) comm_array[list[i]] += buf[i];
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < comm_stride; k++) comm_array[comm_stride * list[i] + k] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */

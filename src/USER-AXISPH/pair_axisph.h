@@ -25,6 +25,7 @@ class PairAxisph : public Pair {
   PairAxisph(class LAMMPS *);
   ~PairAxisph() override;
   void compute(int, int) override;
+  void compute_rates();
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -39,6 +40,11 @@ class PairAxisph : public Pair {
   double smoothing_length() const { return kernel.h; }
   bool heat_active() const { return heat_flag != 0; }
   const double *temperature_rate() const { return dtemp; }
+  bool mechanics_active() const { return mech_flag != 0; }
+  // strain rates eps_zz, eps_rr, eps_tt, eps_zr and spin omega_zr of owned atoms (eq. 9)
+  double **strain_rate() const { return strain; }
+  // specific heating rate by the artificial viscosity of owned atoms
+  const double *viscous_heating() const { return avheat; }
   const double *shepard_sum() const { return wsum; }
 
   // largest conduction rate sum_j |a_ij| of an owned atom (dT_i/dt = sum_j a_ij (T_j - T_i))
@@ -47,7 +53,7 @@ class PairAxisph : public Pair {
   tagint conduction_rate_atom() const { return rate_tag; }
   bigint conduction_rate_step() const { return rate_step; }
 
-  // normalisation of the conduction sum (eq. 10)
+  // forms of the conduction sum (eq. 10) and of the momentum sum (eq. 9)
   enum HeatForm { CONSERVATIVE, SHEPARD };
 
  private:
@@ -58,12 +64,15 @@ class PairAxisph : public Pair {
   int eta_correct;  // 1 = divide the conduction weight by its second moment
   double gscale;    // that factor, or 1
   int heat_form;
+  int momentum_form;    // CONSERVATIVE or SHEPARD form of eq. 9
   Axisph::InterfaceRule default_rule;
   std::vector<Axisph::Material> mat;
   int **contact;    // 1 if the two types are different bodies
   int **linear;     // 1 if their interface conductivity follows the linear rule
   double **lam;     // pair conductivity where it does not depend on distance
   int heat_flag;    // 1 if any material conducts heat
+  int mech_flag;    // 1 if the materials have an equation of state: stresses and motion
+  double av_alpha, av_beta, av_eps;    // artificial viscosity of eq. 10
   int axisym;
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
   bigint weights_step;     // step at which the kernel sums were last computed
@@ -73,18 +82,32 @@ class PairAxisph : public Pair {
 
   int nmax;
   double *vol;      // particle area S = m / (rho r) in the (r, z) plane
-  double *wsum;     // Shepard sum W~ over own body and contact partners (eqs. 8, 16)
+  double *wsum;     // Shepard sum over own body and every contact partner (eqs. 8, 16)
+  double *wbody;    // Shepard sum W over the own body
   double *qdot;     // conduction sum of eq. 10
   double *qrate;    // sum of the absolute conduction weights of an atom
   double *dtemp;    // dT/dt of owned atoms
+  double *press;    // pressure of owned and ghost atoms
+  double *csound;   // longitudinal sound speed of owned and ghost atoms
+  double **msum;    // raw sums: du/dz, dv/dr, du/dr, dv/dz, f_z, f_r, viscous heating
+  double **strain;  // strain rates and spin of owned atoms
+  double *avheat;   // viscous heating of owned atoms
+  std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
   double *comm_array;    // array moved by the next forward or reverse communication
+  int comm_stride;       // its values per atom
 
   void allocate();
   void grow_work_arrays();
   bool weights_current() const;
   void compute_weights();
-  template <int AXISYM, int CONSERVE, int RATE> void compute_heat();
-  void communicate(double *array, bool reverse);
+  template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
+  void apply_stencil();
+  void finish_heat();
+  void compute_kinematics();
+  void compute_forces();
+  template <int AXISYM, int CONSERVE, int FORCES> void mechanics_pairs();
+  void finish_forces();
+  void communicate(double *array, bool reverse, int stride = 1);
 };
 
 }    // namespace LAMMPS_NS
