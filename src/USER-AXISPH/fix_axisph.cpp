@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair_axisph.h"
@@ -65,6 +66,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
   rho_lo = DEFAULT_RHO_LO;
   rho_hi = DEFAULT_RHO_HI;
+  motionbit = groupbit;
 
   int iarg = 5;
   while (iarg < narg) {
@@ -86,6 +88,17 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "temp") {
       temp_init = value(1);
       if (temp_init <= 0.0) error->all(FLERR, "Fix axisph: temp must be > 0 K, got {}", temp_init);
+      iarg += 2;
+    } else if (key == "motion") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix axisph motion", error);
+      if (strcmp(arg[iarg + 1], "none") == 0) {
+        motionbit = 0;
+      } else {
+        const int igroup_motion = group->find(arg[iarg + 1]);
+        if (igroup_motion < 0)
+          error->all(FLERR, "Fix axisph: motion group {} does not exist", arg[iarg + 1]);
+        motionbit = group->bitmask[igroup_motion];
+      }
       iarg += 2;
     } else if (key == "rhoratio") {
       rho_lo = value(1);
@@ -360,10 +373,11 @@ void FixAxisph::final_integrate()
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    temp[i] += dt * avheat[i] / pair->material(type[i]).cv;
+    if (!(mask[i] & motionbit)) continue;
     const double dtfm = dt / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
-    temp[i] += dt * avheat[i] / pair->material(type[i]).cv;
   }
 }
 
@@ -411,9 +425,13 @@ void FixAxisph::update_mechanics(int i, double dt)
   const double szz0 = szz, srr0 = srr, szr0 = szr;
 
   if (mu > 0.0) {
-    szz += dt * (2.0 * mu * (ezz - div / 3.0) + 2.0 * wzr * szr0);
-    srr += dt * (2.0 * mu * (err - div / 3.0) - 2.0 * wzr * szr0);
-    szr += dt * (2.0 * mu * ezr + wzr * (srr0 - szz0));
+    // Jaumann rate (eq. 1): the spin term as the exact rotation by omega_zr dt, which
+    // keeps the invariants, then the elastic increment 2 mu dt (eps - tr(eps)/3)
+    const double c = cos(wzr * dt), sn = sin(wzr * dt);
+    const double cc = c * c, ss = sn * sn, cs = c * sn;
+    szz = cc * szz0 + 2.0 * cs * szr0 + ss * srr0 + 2.0 * mu * dt * (ezz - div / 3.0);
+    srr = ss * szz0 - 2.0 * cs * szr0 + cc * srr0 + 2.0 * mu * dt * (err - div / 3.0);
+    szr = cs * (srr0 - szz0) + (cc - ss) * szr0 + 2.0 * mu * dt * ezr;
 
     const double stt = -(szz + srr);
     const double sigeq = sqrt(1.5 * (szz * szz + srr * srr + stt * stt + 2.0 * szr * szr));
@@ -451,7 +469,7 @@ void FixAxisph::initial_integrate(int)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) {
+    if (mask[i] & groupbit & motionbit) {
       x[i][0] += dt * v[i][0];
       x[i][1] += dt * v[i][1];
     }

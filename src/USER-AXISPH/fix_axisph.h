@@ -55,6 +55,7 @@ class FixAxisph : public Fix {
   double dx;         // lattice spacing, sets the particle area and h
   double kappa1, kappa2, dtmax;
   double rho_lo, rho_hi;    // allowed range of rho / rho0
+  int motionbit;            // atoms whose positions and velocities the fix integrates
   double temp_init;    // temperature given to atoms without one
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp;
   double tau1, tau2;

@@ -39,13 +39,13 @@ static constexpr int NSUM = 8;    // columns of msum
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
     vol(nullptr), wsum(nullptr), wbody(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), comm_array(nullptr), comm_stride(1)
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), lmat(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
   restartinfo = 0;
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
-  comm_forward = 1;
+  comm_forward = 3;
   comm_reverse = NSUM;
   hfac = DEFAULT_HFAC;
   eta = DEFAULT_ETA;
@@ -89,6 +89,7 @@ PairAxisph::~PairAxisph()
   memory->destroy(msum);
   memory->destroy(strain);
   memory->destroy(avheat);
+  memory->destroy(lmat);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -300,6 +301,7 @@ void PairAxisph::grow_work_arrays()
   memory->destroy(msum);
   memory->destroy(strain);
   memory->destroy(avheat);
+  memory->destroy(lmat);
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
   memory->create(wbody, nmax, "pair:wbody");
@@ -312,6 +314,7 @@ void PairAxisph::grow_work_arrays()
     memory->create(msum, nmax, NSUM, "pair:msum");
     memory->create(strain, nmax, 5, "pair:strain");
     memory->create(avheat, nmax, "pair:avheat");
+    memory->create(lmat, nmax, 3, "pair:lmat");
   }
   weights_step = -1;
 }
@@ -356,49 +359,53 @@ void PairAxisph::compute_rates()
 }
 
 /* ----------------------------------------------------------------------
-   one interaction of particle a with a neighbour b (or b's mirror image):
-   separation r_a - r_b = (dr, dz), velocity difference v_b - v_a = (dvr, dvz),
-   combined stresses (szz, srr, szr), weight piw of the artificial viscosity,
-   averages cbar, rhobar of the sound speed and the density
+   artificial viscosity of eq. 10 for particles a, b at r_a - r_b = (dr, dz)
+   with velocity difference v_b - v_a = (dvr, dvz): nonzero for approaching pairs
 ------------------------------------------------------------------------- */
 
 namespace {
-struct Terms {
-  double w, wr, wz;    // kernel and grad_a w
-  double bz, br;       // (stresses + piw Pi) . grad_a w  (eq. 9)
-  double heat;         // piw Pi (v_b - v_a) . grad_a w / 2, work of the artificial viscosity
-};
-
 struct Viscosity {
   double alpha, beta, eps, h;
+
+  double operator()(double dr, double dz, double dvr, double dvz, double cbar,
+                    double rhobar) const
+  {
+    const double vdotr = -(dvr * dr + dvz * dz);
+    if (vdotr >= 0.0) return 0.0;
+    const double mu = h * vdotr / (dr * dr + dz * dz + eps * h * h);
+    return (alpha * cbar * mu - beta * mu * mu) * rhobar;
+  }
 };
 
-template <int FORCES>
-inline Terms interaction(const Axisph::CubicSpline2D &kernel, const Viscosity &av, double dr,
-                         double dz, double dvr, double dvz, double szz, double srr, double szr,
-                         double piw, double cbar, double rhobar)
+// stress (zz, rr, zr) applied to a vector (r, z): (sig . g)_r and (sig . g)_z
+inline void stress_dot(const double *sig, double gr, double gz, double &out_r, double &out_z)
 {
-  Terms t;
-  const double rsq = dr * dr + dz * dz;
-  double fdr;
-  kernel.eval(sqrt(rsq), t.w, fdr);
-  t.wr = fdr * dr;
-  t.wz = fdr * dz;
-  if (!FORCES) return t;
-
-  // eq. 10: only approaching pairs, (v_b - v_a) . (r_b - r_a) < 0
-  double pi = 0.0;
-  const double vdotr = -(dvr * dr + dvz * dz);
-  if (vdotr < 0.0) {
-    const double mu = av.h * vdotr / (rsq + av.eps * av.h * av.h);
-    pi = piw * (av.alpha * cbar * mu - av.beta * mu * mu) * rhobar;
-  }
-  t.bz = (szz + pi) * t.wz + szr * t.wr;
-  t.br = szr * t.wz + (srr + pi) * t.wr;
-  t.heat = 0.5 * pi * (dvr * t.wr + dvz * t.wz);
-  return t;
+  out_r = sig[1] * gr + sig[2] * gz;
+  out_z = sig[2] * gr + sig[0] * gz;
 }
 }    // namespace
+
+/* ----------------------------------------------------------------------
+   areas, pressures and sound speeds of owned and ghost atoms; clear the sums
+------------------------------------------------------------------------- */
+
+void PairAxisph::update_pressure()
+{
+  double **x = atom->x;
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *rho = fix->density();
+  const double *temp = fix->temperature();
+
+  for (int i = 0; i < nall; i++) {
+    const Material &m = mat[type[i]];
+    vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
+    press[i] = m.pressure(rho[i], temp[i]);
+    csound[i] = m.sound_speed(rho[i]);
+    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
+  }
+}
 
 /* ----------------------------------------------------------------------
    strain rates and spin of eq. 9 from the current velocities
@@ -406,9 +413,7 @@ inline Terms interaction(const Axisph::CubicSpline2D &kernel, const Viscosity &a
 
 void PairAxisph::compute_kinematics()
 {
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
+  update_pressure();
 
   const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
   if (form == 0) mechanics_pairs<0, 0, 0>();
@@ -442,20 +447,7 @@ void PairAxisph::compute_kinematics()
 
 void PairAxisph::compute_forces()
 {
-  double **x = atom->x;
-  const int nall = atom->nlocal + atom->nghost;
-  const int *type = atom->type;
-  const double *rmass = atom->rmass;
-  const double *rho = fix->density();
-  const double *temp = fix->temperature();
-
-  for (int i = 0; i < nall; i++) {
-    const Material &m = mat[type[i]];
-    vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
-    press[i] = m.pressure(rho[i], temp[i]);
-    csound[i] = m.sound_speed(rho[i]);
-    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
-  }
+  update_pressure();
 
   const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
   if (form == 0) mechanics_pairs<0, 0, 1>();
@@ -468,16 +460,16 @@ void PairAxisph::compute_forces()
 }
 
 /* ----------------------------------------------------------------------
-   CONSERVE = 1: the pair terms of particle i carry the weight
-     N_ij = 2 / (W_i + W_j) and the stresses enter as r_i sig_i + r_j sig_j,
-     a_i = (1/(rho_i r_i)) sum_j S_j N_ij (r_i sig_i + r_j sig_j + rbar Pi) . grad_i w
-           - sig_tt,i / (rho_i r_i) e_r,
-     eps_i = sum_j S_j N_ij (v_j - v_i) grad_i w:
-     the force is the exact adjoint of the strain rate, so kinetic plus
-     internal energy is conserved; a mirror image at -r_j carries -r_j (odd
-     extension of r sig), which keeps uniform states exact up to the axis
-   CONSERVE = 0: the paper's eq. 9, sig_i + sig_j, divided by W_i (W~_i for
-     the force) afterwards, with the hoop terms added
+   CONSERVE = 1 (corrected, energy-conserving): with g_a = L_a grad_a w the
+     kernel gradient corrected by the inverse moment matrix L_a of atom a,
+       eps_a = sum_b S_b (v_b - v_a) g_a                  (exact for linear v)
+       a_a = (1/(rho_a r_a)) sum_b S_b (r_a sig_a g_a + r_b sig_b g_b + rbar Pi gbar)
+             - sig_tt,a / (rho_a r_a) e_r
+     the force is the adjoint of the strain rate, so kinetic plus internal energy
+     is conserved; a mirror image at -r_b carries -r_b and the reflected L and
+     sig (odd extension of r sig), which keeps uniform states exact up to the axis
+   CONSERVE = 0: the paper's eq. 9 with grad w, sig_a + sig_b; the sums are
+     divided by W_a (W~_a for the force) afterwards and the hoop terms added
 ------------------------------------------------------------------------- */
 
 template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs()
@@ -492,52 +484,116 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
-  const Viscosity av{av_alpha, av_beta, av_eps, kernel.h};
+  const Viscosity viscosity{av_alpha, av_beta, av_eps, kernel.h};
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  // contributions to atom a from a neighbour (or image) of weighted area sb; contact
-  // pairs carry only the force of eq. 12, and only if it pushes a away from b (eq. 15)
-  auto add = [&](int a, double sb, const Terms &t, double dvr, double dvz, int is_contact,
-                 double sign) {
-    double *sum = msum[a];
-    if (!FORCES) {
-      if (is_contact) return;
-      sum[0] += sb * dvz * t.wz;
-      sum[1] += sb * dvr * t.wr;
-      sum[2] += sb * dvz * t.wr;
-      sum[3] += sb * dvr * t.wz;
+  // one side of an interaction: atom a with atom b or b's mirror image (image = 1) at
+  // r_a - r_b = (dr, dz), v_b - v_a = (dvr, dvz); forces and heat go to a with weight sa
+  // (sign -1: the reaction of a direct pair), kinematics with a's own gradient
+  struct Side {
+    double sig[3];    // stress of b as a sees it (sig_zz, sig_rr, sig_zr)
+    double r;         // radial weight of b (CONSERVE)
+  };
+  auto corrected = [&](int a, int image, double wr, double wz, double &gr, double &gz) {
+    if (!CONSERVE) {
+      gr = wr;
+      gz = wz;
       return;
     }
-    if (is_contact) sum[7] += sb * t.w;
-    sum[4] += sign * sb * t.bz;
-    sum[5] += sign * sb * t.br;
-    sum[6] += sb * t.heat;
+    const double *l = lmat[a];
+    const double lrz = image ? -l[2] : l[2];
+    gr = l[0] * wr + lrz * wz;
+    gz = lrz * wr + l[1] * wz;
+  };
+  auto stress_of = [&](int b, int image) {
+    Side side;
+    const double p = press[b];
+    side.sig[0] = szz[b] - p;
+    side.sig[1] = srr[b] - p;
+    side.sig[2] = image ? -szr[b] : szr[b];
+    side.r = (CONSERVE && AXISYM) ? (image ? -x[b][0] : x[b][0]) : 1.0;
+    return side;
+  };
+
+  // the interaction of a with b (or b's image), to both if both; a contact pair that
+  // does not push the bodies apart does not interact (eq. 15)
+  auto interact = [&](int a, int b, int image, double dr, double dz, double dvr, double dvz,
+                      int is_contact, bool both) {
+    double w, fdr;
+    kernel.eval(sqrt(dr * dr + dz * dz), w, fdr);
+    const double wr = fdr * dr, wz = fdr * dz;
+    double gar, gaz, gbr, gbz;
+    corrected(a, 0, wr, wz, gar, gaz);
+    corrected(b, image, wr, wz, gbr, gbz);
+
+    const bool need_force = FORCES || is_contact;
+    double fr = 0.0, fz = 0.0, heat = 0.0;
+    if (need_force) {
+      const Side sa = stress_of(a, 0), sb = stress_of(b, image);
+      double ar, az, br, bz;
+      stress_dot(sa.sig, gar, gaz, ar, az);
+      stress_dot(sb.sig, gbr, gbz, br, bz);
+      const double rbar = (CONSERVE && AXISYM) ? 0.5 * (x[a][0] + x[b][0]) : 1.0;
+      const double pi = rbar * viscosity(dr, dz, dvr, dvz, 0.5 * (csound[a] + csound[b]),
+                                         0.5 * (rho[a] + rho[b]));
+      const double mgr = 0.5 * (gar + gbr), mgz = 0.5 * (gaz + gbz);
+      fr = sa.r * ar + sb.r * br + pi * mgr;
+      fz = sa.r * az + sb.r * bz + pi * mgz;
+      heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
+      if (is_contact && dr * fr + dz * fz <= 0.0) return;
+    }
+
+    // kinematics: own body in full, a compressed contact pair along its line only
+    double kvr = dvr, kvz = dvz;
+    if (is_contact) {
+      const double gsq = dr * dr + dz * dz;
+      const double vn = (dvr * dr + dvz * dz) / gsq;
+      kvr = vn * dr;
+      kvz = vn * dz;
+      // the work of the contact force along the interface becomes heat, half to each side
+      heat += 0.5 * (fr * (dvr - kvr) + fz * (dvz - kvz));
+    }
+
+    const bool own_b = both && (newton_pair || b < nlocal);
+    double *suma = msum[a];
+    double *sumb = msum[b];
+    if (!FORCES) {
+      suma[0] += vol[b] * kvz * gaz;
+      suma[1] += vol[b] * kvr * gar;
+      suma[2] += vol[b] * kvz * gar;
+      suma[3] += vol[b] * kvr * gaz;
+      if (own_b) {
+        sumb[0] += vol[a] * kvz * gbz;
+        sumb[1] += vol[a] * kvr * gbr;
+        sumb[2] += vol[a] * kvz * gbr;
+        sumb[3] += vol[a] * kvr * gbz;
+      }
+      return;
+    }
+    suma[4] += vol[b] * fz;
+    suma[5] += vol[b] * fr;
+    suma[6] += vol[b] * heat;
+    if (is_contact) suma[7] += vol[b] * w;
+    if (own_b) {
+      sumb[4] -= vol[a] * fz;
+      sumb[5] -= vol[a] * fr;
+      sumb[6] += vol[a] * heat;
+      if (is_contact) sumb[7] += vol[a] * w;
+    }
   };
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1];
-    const double ri = CONSERVE && AXISYM ? xi : 1.0;
     const double vri = v[i][0], vzi = v[i][1];
-    const double pi = press[i];
-    const double sgzz_i = szz[i] - pi, sgrr_i = srr[i] - pi, sgzr_i = szr[i];
-    const double *wnorm = CONSERVE ? wbody : nullptr;
 
     // the particle's own mirror image
-    if (AXISYM && 2.0 * xi < cut) {
-      const double n = CONSERVE ? 1.0 / wnorm[i] : 1.0;
-      const Terms t = CONSERVE
-          ? interaction<FORCES>(kernel, av, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0.0, 0.0, 2.0 * xi * sgzr_i,
-                        xi, csound[i], rho[i])
-          : interaction<FORCES>(kernel, av, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 2.0 * sgzz_i, 2.0 * sgrr_i,
-                        0.0, 1.0, csound[i], rho[i]);
-      add(i, n * vol[i], t, -2.0 * vri, 0.0, 0, 1.0);
-    }
+    if (AXISYM && 2.0 * xi < cut) interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false);
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -547,44 +603,16 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       const double dr = xi - xj, dz = yi - x[j][1];
       if (dr * dr + dz * dz >= cutsq_k) continue;
       const int is_contact = contact[itype][type[j]];
-      const double rj = CONSERVE && AXISYM ? xj : 1.0;
-      const double pj = press[j];
-      const double sgzz_j = szz[j] - pj, sgrr_j = srr[j] - pj, sgzr_j = szr[j];
-      const double cbar = 0.5 * (csound[i] + csound[j]);
-      const double rhobar = 0.5 * (rho[i] + rho[j]);
-      const double dvr = v[j][0] - vri, dvz = v[j][1] - vzi;
-      const bool jown = newton_pair || j < nlocal;
-      double n = 1.0;
-      if (CONSERVE) n = is_contact ? 2.0 / (wsum[i] + wsum[j]) : 2.0 / (wnorm[i] + wnorm[j]);
-      const double piw = 0.5 * (ri + rj);
+      const double dvz = v[j][1] - vzi;
+      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true);
 
-      const Terms t = interaction<FORCES>(kernel, av, dr, dz, dvr, dvz, ri * sgzz_i + rj * sgzz_j,
-                                  ri * sgrr_i + rj * sgrr_j, ri * sgzr_i + rj * sgzr_j, piw, cbar,
-                                  rhobar);
-      if (!is_contact || (FORCES && dr * t.br + dz * t.bz > 0.0)) {
-        add(i, n * vol[j], t, dvr, dvz, is_contact, 1.0);
-        if (jown) add(j, n * vol[i], t, dvr, dvz, is_contact, -1.0);
-      }
-
-      // mirror images: of j seen by i and of i seen by j, with v_r and sig_zr reversed
-      if (AXISYM && xi + xj < cut) {
+      // mirror images: of j seen by i and of i seen by j, with v_r reversed
+      if (AXISYM) {
         const double sx = xi + xj;
         if (sx * sx + dz * dz < cutsq_k) {
-          // image weights: -r (CONSERVE) or 1
-          const double mi = CONSERVE ? -xi : 1.0, mj = CONSERVE ? -xj : 1.0;
           const double mvr = -v[j][0] - vri;
-          const Terms ti = interaction<FORCES>(kernel, av, sx, dz, mvr, dvz, ri * sgzz_i + mj * sgzz_j,
-                                       ri * sgrr_i + mj * sgrr_j, ri * sgzr_i - mj * sgzr_j, piw,
-                                       cbar, rhobar);
-          if (!is_contact || (FORCES && sx * ti.br + dz * ti.bz > 0.0))
-            add(i, n * vol[j], ti, mvr, dvz, is_contact, 1.0);
-          if (jown) {
-            const Terms tj = interaction<FORCES>(kernel, av, sx, -dz, mvr, -dvz, rj * sgzz_j + mi * sgzz_i,
-                                         rj * sgrr_j + mi * sgrr_i, rj * sgzr_j - mi * sgzr_i,
-                                         piw, cbar, rhobar);
-            if (!is_contact || (FORCES && sx * tj.br - dz * tj.bz > 0.0))
-              add(j, n * vol[i], tj, mvr, -dvz, is_contact, 1.0);
-          }
+          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false);
+          if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false);
         }
       }
     }
@@ -660,10 +688,20 @@ void PairAxisph::compute_weights()
   const int newton_pair = force->newton_pair;
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
 
+  const bool moments = mech_flag && momentum_form == CONSERVATIVE;
   for (int i = 0; i < nall; i++) {
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
     wsum[i] = wbody[i] = 0.0;
+    if (moments) lmat[i][0] = lmat[i][1] = lmat[i][2] = 0.0;
   }
+
+  // moment matrix M_a = sum_b S_b (-dw/dr / r) (r_a - r_b) (x) (r_a - r_b) of the own body
+  auto moment = [&](int a, double sb, double dr, double dz) {
+    const double c = -sb * kernel.dwdr_over_r(sqrt(dr * dr + dz * dz));
+    lmat[a][0] += c * dr * dr;
+    lmat[a][1] += c * dz * dz;
+    lmat[a][2] += c * dr * dz;
+  };
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -676,7 +714,10 @@ void PairAxisph::compute_weights()
     const int *contact_i = contact[type[i]];
     const double xi = x[i][0], yi = x[i][1];
     double wi = w0 * vol[i];
-    if (axisym && 2.0 * xi < cut) wi += kernel.value(2.0 * xi) * vol[i];
+    if (axisym && 2.0 * xi < cut) {
+      wi += kernel.value(2.0 * xi) * vol[i];
+      if (moments) moment(i, vol[i], 2.0 * xi, 0.0);
+    }
     double wbi = wi;
 
     const int *jlist = firstneigh[i];
@@ -687,16 +728,27 @@ void PairAxisph::compute_weights()
       const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
       if (rsq >= cutsq_k) continue;
+      const bool jown = newton_pair || j < nlocal;
+      const bool same = !contact_i[type[j]];
       double w = kernel.value(sqrt(rsq));
+      if (moments && same) {
+        moment(i, vol[j], delx, dely);
+        if (jown) moment(j, vol[i], delx, dely);
+      }
       if (axisym) {
         const double sx = xi + x[j][0];
         const double rsqm = sx * sx + dely * dely;
-        if (rsqm < cutsq_k) w += kernel.value(sqrt(rsqm));
+        if (rsqm < cutsq_k) {
+          w += kernel.value(sqrt(rsqm));
+          if (moments && same) {
+            moment(i, vol[j], sx, dely);
+            if (jown) moment(j, vol[i], sx, -dely);
+          }
+        }
       }
-      const bool jown = newton_pair || j < nlocal;
       wi += w * vol[j];
       if (jown) wsum[j] += w * vol[i];
-      if (!contact_i[type[j]]) {
+      if (same) {
         wbi += w * vol[j];
         if (jown) wbody[j] += w * vol[i];
       }
@@ -708,9 +760,29 @@ void PairAxisph::compute_weights()
   if (newton_pair) {
     communicate(wsum, true);
     communicate(wbody, true);
+    if (moments) communicate(lmat[0], true, 3);
   }
   communicate(wsum, false);
   if (mech_flag) communicate(wbody, false);
+  if (moments) {
+    // L = M^-1, the kernel gradient correction; a degenerate M (too few neighbours)
+    // falls back to the Shepard-like scalar 2 / trace M
+    for (int ii = 0; ii < inum; ii++) {
+      double *l = lmat[ilist[ii]];
+      const double det = l[0] * l[1] - l[2] * l[2];
+      const double trace = l[0] + l[1];
+      if (trace > 0.0 && det > 0.01 * 0.25 * trace * trace) {
+        const double mrr = l[0];
+        l[0] = l[1] / det;
+        l[1] = mrr / det;
+        l[2] = -l[2] / det;
+      } else {
+        l[0] = l[1] = (trace > 0.0) ? 2.0 / trace : 1.0;
+        l[2] = 0.0;
+      }
+    }
+    communicate(lmat[0], false, 3);
+  }
   weights_step = update->ntimestep;
 }
 

@@ -92,6 +92,7 @@ class PairAxisph : public Pair {
   double **msum;    // raw sums: du/dz, dv/dr, du/dr, dv/dz, f_z, f_r, viscous heating
   double **strain;  // strain rates and spin of owned atoms
   double *avheat;   // viscous heating of owned atoms
+  double **lmat;    // kernel gradient correction L = M^-1 (rr, zz, rz) of owned and ghost atoms
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
   double *comm_array;    // array moved by the next forward or reverse communication
   int comm_stride;       // its values per atom
@@ -103,6 +104,7 @@ class PairAxisph : public Pair {
   template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
   void apply_stencil();
   void finish_heat();
+  void update_pressure();
   void compute_kinematics();
   void compute_forces();
   template <int AXISYM, int CONSERVE, int FORCES> void mechanics_pairs();

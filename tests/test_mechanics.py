@@ -1,0 +1,281 @@
+"""Elastic-plastic mechanics against analytic limits (issue: one-body mechanics)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from axisph.dump import read_dump
+from conftest import EXAMPLES, run_deck, run_text
+
+AL_K, AL_MU, AL_RHO = 73e9, 24.8e9, 2700.0
+C_L = np.sqrt((AL_K + 4.0 * AL_MU / 3.0) / AL_RHO)
+PLATE = EXAMPLES / "elastic-impact" / "in.plate_impact"
+SPHERE = EXAMPLES / "elastic-impact" / "in.sphere_wall"
+
+
+def wave_front(frame, column, dx, plateau):
+    """Axial position of the half-plateau point of -sig_zz in the upper disc, and the
+    mean -sig_zz between 1 um above the interface and 1.5 um behind that front."""
+    sel = np.abs(frame["x"] - column) < 0.6 * dx
+    z, s = frame["y"][sel], -frame["f_sph[4]"][sel]
+    up = z > 0
+    order = np.argsort(z[up])
+    z, s = z[up][order], s[up][order]
+    k = int(np.argmax(s < 0.5 * plateau))
+    front = float(np.interp(0.5 * plateau, [s[k], s[k - 1]], [z[k], z[k - 1]]))
+    inner = (z > 1e-6) & (z < front - 1.5e-6)
+    return front, float(np.mean(s[inner]))
+
+
+@pytest.mark.parametrize("geometry,column", [("axisymmetric", 0.125e-6), ("planar", 10.125e-6)])
+def test_elastic_plate_impact(tmp_path: Path, geometry: str, column: float) -> None:
+    v = 10.0
+    run_deck(PLATE, tmp_path, dx=0.25e-6, v=v, geometry=geometry, dump="plate.dump")
+    frames = read_dump(tmp_path / "plate.dump")
+    plateau = AL_RHO * C_L * v
+    fronts = []
+    for f in frames:
+        if 0.45e-9 < f.time < 1.3e-9:
+            front, level = wave_front(f, column, 0.25e-6, plateau)
+            fronts.append((f.time, front))
+            # the stress plateau behind the front is rho c_L v (measured within 0.5 %)
+            if f.time > 0.7e-9:
+                assert level == pytest.approx(plateau, rel=0.03)
+    t, z = np.array(fronts).T
+    speed = np.polyfit(t, z, 1)[0]
+    assert speed == pytest.approx(C_L, rel=0.02)
+
+
+HEL_DECK = """
+units si
+dimension 2
+atom_style atomic
+boundary p f p
+lattice sq 0.1e-6 origin 0.5 0.5 0.0
+region box block 0 10 -200 200 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+region upper block INF INF 0 INF INF INF
+group upper region upper
+group lower subtract all upper
+neighbor 0.02e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph planar 0.1e-6
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength constant 0.3e9
+velocity upper set 0 -100 0 units box
+velocity lower set 0 100 0 units box
+variable done equal time>=2.5e-9
+fix stop all halt 1 v_done > 0 error continue
+run 100000
+write_dump all custom hel.dump id x y f_sph[4] d_epsp modify format float %.10g time yes
+"""
+
+
+def test_hugoniot_elastic_limit(tmp_path: Path) -> None:
+    # uniaxial strain (x periodic, planar): the elastic precursor carries (K + 4mu/3) Y / (2 mu)
+    result = run_text(HEL_DECK, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    f = read_dump(tmp_path / "hel.dump")[-1]
+    elastic = f["d_epsp"] == 0.0
+    hel = (AL_K + 4.0 * AL_MU / 3.0) * 0.3e9 / (2.0 * AL_MU)
+    precursor = np.max(-f["f_sph[4]"][elastic])
+    assert precursor == pytest.approx(hel, rel=0.05)
+    # behind it the material has yielded: the plastic wave is slower than c_L
+    plastic = f["y"][(f["d_epsp"] > 0) & (f["y"] > 0)]
+    assert plastic.max() < 0.95 * C_L * f.time
+
+
+SPHERE_REST = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.4e-6 origin 0.5 0.5 0.0
+region box block 0 30 -30 30 -0.5 0.5
+create_box 1 box
+region ball sphere 0 0 0 10e-6 units box
+create_atoms 1 region ball
+neighbor 0.08e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph axisymmetric 0.4e-6 temp 473.15
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 tref 293.15 conduction 209 eos mie 73e9 2.0 shear 24.8e9 &
+  strength johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0
+compute vmax all reduce max vx vy
+variable done equal time>=20e-9
+fix stop all halt 1 v_done > 0 error continue
+thermo_style custom step time c_vmax[1] c_vmax[2] f_sph[3]
+run 100000
+print "vmax $(c_vmax[1]) $(c_vmax[2]) pressure $(f_sph[3])"
+"""
+
+
+def test_hot_sphere_stays_at_rest(tmp_path: Path) -> None:
+    # a body at 200 C with T0 = 20 C starts at its zero-pressure density and stays put
+    result = run_text(SPHERE_REST, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    line = [x for x in result.output.splitlines() if x.startswith("vmax")][-1].split()
+    assert abs(float(line[1])) < 0.1 and abs(float(line[2])) < 0.1
+
+
+UNIFORM = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.25e-6 origin 0.5 0.5 0.0
+region box block 0 40 -40 40 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+neighbor 0.05e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph axisymmetric 0.25e-6
+pair_style axisph momentum {form}
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9
+set group all d_rho 2727
+run 0
+dump d all custom 5 uni.dump id x y vx vy f_sph[3] f_sph[4] f_sph[5] f_sph[7]
+dump_modify d format float %.15g
+run 5
+"""
+
+
+# shepard: exact to round-off; conservative: the r-weighted sum carries the lattice error
+# of the kernel's second moment (8.6e-4 for h = 2 spacings), which the lattice takes up
+# as a static strain of that order (measured: v_r 7e-4 of p/(rho c_L), p uniform to 2e-3)
+@pytest.mark.parametrize("form,tol", [("conservative", 5e-3), ("shepard", 1e-6)])
+def test_uniform_compression_next_to_axis(tmp_path: Path, form: str, tol: float) -> None:
+    result = run_text(UNIFORM.format(form=form), tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    f = read_dump(tmp_path / "uni.dump")[-1]
+    # far from the free surfaces (the release has not arrived), the axis included
+    inner = (f["x"] < 6e-6) & (np.abs(f["y"]) < 4e-6)
+    pressure = AL_K * (1.0 - 2700.0 / 2727.0)
+    vscale = pressure / (AL_RHO * C_L)
+    assert np.max(np.abs(f["vx"][inner])) < tol * vscale
+    assert np.max(np.abs(f["f_sph[3]"][inner] - pressure)) < tol * pressure
+    assert np.max(np.abs(f["f_sph[7]"][inner])) < tol * pressure
+
+
+ROTATION = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.25e-6 origin 0.5 0.5 0.0
+region box block -24 24 -24 24 -0.5 0.5
+create_box 1 box
+region disc sphere 0 0 0 5e-6 units box
+create_atoms 1 region disc
+neighbor 0.05e-6 bin
+neigh_modify every 1 delay 0 check yes
+timestep 2e-11
+fix sph all axisph planar 0.25e-6 motion none dtmax 2e-11
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9
+set group all d_szz 1e8
+set group all d_srr -0.5e8
+set group all d_szr 0.3e8
+fix spin all move rotate 0 0 0 0 0 1 {period}
+dump d all custom 1 rot.dump id x y f_sph[8]
+dump_modify d every/time {quarter} first yes time yes format float %.15g
+variable done equal time>={quarter}
+fix stop all halt 1 v_done > 0 error continue
+run 100000
+"""
+
+
+def test_rigid_rotation_keeps_von_mises(tmp_path: Path) -> None:
+    # a quarter turn of a pre-stressed disc (motion prescribed by fix move): the Jaumann
+    # rate must leave the stress invariants unchanged beyond 2h from the surface
+    period = 2.0 * np.pi * 5e-6 / 200.0
+    deck = ROTATION.format(period=period, quarter=0.25 * period)
+    result = run_text(deck, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    frames = read_dump(tmp_path / "rot.dump")
+    first, last = frames[0], frames[-1]
+    assert last.time == pytest.approx(0.25 * period, rel=0.02)
+    r = np.hypot(first["x"], first["y"])
+    inner = r < 5e-6 - 1.0e-6
+    vm0 = first["f_sph[8]"][inner]
+    vm1 = last["f_sph[8]"][inner]
+    assert np.max(np.abs(vm1 - vm0) / vm0) < 1e-3
+
+
+JC_DECK = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 1e-6 origin 0.5 0.5 0.0
+region box block 0 12 0 12 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+neighbor 0.2e-6 bin
+fix sph all axisph planar 1e-6 dtmax 1e-15
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 &
+  strength johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0
+variable ep atom 0.002*(x/1e-6)^3
+variable rate atom exp(2.302585093*(floor(y/1e-6)-4))
+variable t atom 250+60*(floor(y/1e-6))+3*floor(x/1e-6)
+set group all d_epsp v_ep
+set group all d_epsdotp v_rate
+set group all d_temp v_t
+run 0
+write_dump all custom jc.dump id x y d_epsp d_epsdotp d_temp f_sph[10] modify format float %.15g
+"""
+
+
+def johnson_cook(ep, rate, temp, a=148.4e6, b=345.5e6, n=0.183, c=0.001, m=0.895, tm=903.0,
+                 troom=293.15, rate0=1.0):
+    hard = a + b * ep**n
+    rf = np.where(rate > rate0, 1.0 + c * np.log(np.maximum(rate, 1e-300) / rate0), 1.0)
+    ts = np.clip((temp - troom) / (tm - troom), 0.0, 1.0)
+    y = hard * rf * (1.0 - ts**m)
+    return np.where(temp >= tm, 0.0, y)
+
+
+def test_johnson_cook_yield_matches_formula(tmp_path: Path) -> None:
+    result = run_text(JC_DECK, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    f = read_dump(tmp_path / "jc.dump")[0]
+    ep, rate, temp = f["d_epsp"], f["d_epsdotp"], f["d_temp"]
+    # the grid covers rates below and above epsdot0, T from below Troom to above Tm
+    assert rate.min() < 1.0 < rate.max() and temp.min() < 293.15 and temp.max() > 903.0
+    expected = johnson_cook(ep, rate, temp)
+    assert np.allclose(f["f_sph[10]"], expected, rtol=1e-12, atol=1e-3)
+    assert np.all(f["f_sph[10]"][temp >= 903.0] == 0.0)
+    # thermal softening really acts: at 600 K the yield stress is well below the cold one
+    warm = (temp > 590) & (temp < 620)
+    assert np.all(f["f_sph[10]"][warm] < 0.75 * johnson_cook(ep[warm], rate[warm], 293.15))
+
+
+def test_sphere_on_wall_energy_and_timestep(tmp_path: Path) -> None:
+    heights = {}
+    for kappa1 in (0.3, 0.15):
+        result = run_deck(SPHERE, tmp_path, dx=0.5e-6, kappa1=kappa1, dump=f"s{kappa1}.dump")
+        rows = [line.split() for line in result.output.splitlines()
+                if line.strip() and line.split()[0].isdigit() and len(line.split()) == 9]
+        e0, e1 = float(rows[0][5]), float(rows[-1][5])
+        ke0 = float(rows[0][3])
+        # kinetic + internal energy within 1 % of the initial kinetic energy over 40 ns
+        assert abs(e1 - e0) < 0.01 * ke0
+        final = [line for line in result.output.splitlines() if line.startswith("final:")][-1]
+        heights[kappa1] = float(final.split()[2])
+    # halving kappa1 moves the final height by less than 0.5 % of the diameter
+    assert abs(heights[0.3] - heights[0.15]) < 0.005 * 20e-6
+
+
+def test_unstable_run_stops_with_a_clear_error(tmp_path: Path) -> None:
+    from axisph.runner import run_lammps
+
+    result = run_lammps(SPHERE, {"dx": 0.5e-6, "kappa1": 0.7, "tend": 5e-9}, cwd=tmp_path)
+    assert result.returncode != 0
+    assert result.error is not None
+    assert "Fix axisph: atom" in result.error and "at step" in result.error
+    assert "unstable" in result.error
