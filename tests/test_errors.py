@@ -78,6 +78,56 @@ CASES = {
                                  "unstable conduction step at atom"),
 }
 
+MAT = "pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 shear 24.8e9 {extra}\n"
+
+
+def mech(extra="", pair=PAIR, fix=FIX):
+    return deck(coeffs=MAT.format(extra=extra), pair=pair, fix=fix)
+
+
+CASES.update({
+    "negative shear": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 shear -1\n"),
+                       "shear modulus must be >= 0"),
+    "zero bulk modulus": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 0 2\n"),
+                          "bulk modulus K must be > 0"),
+    "negative Grueneisen": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 -2\n"),
+                            "Grueneisen coefficient must be >= 0"),
+    "negative Poisson ratio": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 1e9 2 "
+                                           "shear 10e9\n"), "Poisson ratio"),
+    "unknown eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos ideal 1 2\n"),
+                    "unknown eos ideal"),
+    "eos values missing": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9\n"),
+                           "eos"),
+    "shear without eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 shear 1e9\n"),
+                          "shear needs an equation of state"),
+    "strength without shear": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 "
+                                           "strength constant 1e8\n"),
+                               "a strength model needs eos and shear > 0"),
+    "unknown strength": (mech("strength plastic 1"), "unknown strength model plastic"),
+    "negative yield": (mech("strength constant -1"), "yield stress must be >= 0"),
+    "johnson/cook missing values": (mech("strength johnson/cook 1e8 1e8 0.2"), "johnson/cook"),
+    "johnson/cook Tm below Troom": (mech("strength johnson/cook 1e8 1e8 0.2 0.01 1 200 293.15 1"),
+                                    "Tm = 200 must exceed Troom = 293.15"),
+    "johnson/cook zero n": (mech("strength johnson/cook 1e8 1e8 0 0.01 1 900 293.15 1"),
+                            "n and m must be > 0"),
+    "johnson/cook zero epsdot0": (mech("strength johnson/cook 1e8 1e8 0.2 0.01 1 900 293.15 0"),
+                                  "epsdot0 must be > 0"),
+    "some materials without eos": (deck(coeffs="pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2\n"
+                                               "pair_coeff 2 2 rho0 4500 cv 533\n"),
+                                   "materials have an equation of state"),
+    "bad momentum form": (mech(pair="pair_style axisph momentum fast\n"),
+                          "momentum must be conservative or shepard, got fast"),
+    "negative viscosity": (mech(pair="pair_style axisph viscosity -1 2 0.01\n"),
+                           "viscosity needs alpha, beta >= 0 and eps > 0"),
+    "viscosity values missing": (mech(pair="pair_style axisph viscosity 1\n"), "viscosity"),
+    "kappa1 zero": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 kappa1 0\n"),
+                    "kappa1 must be in (0,1]"),
+    "bad rhoratio": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 rhoratio 2 0.5\n"),
+                     "rhoratio needs 0 < lo < 1 < hi"),
+    "motion group missing": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 motion walls\n"),
+                             "motion group walls does not exist"),
+})
+
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_bad_input(tmp_path: Path, name: str) -> None:

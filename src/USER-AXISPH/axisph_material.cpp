@@ -127,14 +127,14 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
       } else if (model == "johnson/cook") {
         auto &s = mat.strength;
         s.kind = Strength::JOHNSON_COOK;
-        s.a = read.value(iarg, 2, "A");
-        s.b = read.value(iarg, 3, "B");
-        s.n = read.value(iarg, 4, "n");
-        s.c = read.value(iarg, 5, "C");
-        s.m = read.value(iarg, 6, "m");
-        s.tmelt = read.value(iarg, 7, "Tm");
-        s.troom = read.value(iarg, 8, "Troom");
-        s.epsdot0 = read.value(iarg, 9, "epsdot0");
+        s.a = read.value(iarg, 2, "johnson/cook A");
+        s.b = read.value(iarg, 3, "johnson/cook B");
+        s.n = read.value(iarg, 4, "johnson/cook n");
+        s.c = read.value(iarg, 5, "johnson/cook C");
+        s.m = read.value(iarg, 6, "johnson/cook m");
+        s.tmelt = read.value(iarg, 7, "johnson/cook Tm");
+        s.troom = read.value(iarg, 8, "johnson/cook Troom");
+        s.epsdot0 = read.value(iarg, 9, "johnson/cook epsdot0");
         iarg += 10;
       } else {
         error->all(FLERR, "{}: unknown strength model {} (use elastic, constant or johnson/cook)",
