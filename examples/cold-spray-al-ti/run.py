@@ -1,0 +1,139 @@
+"""Run the Al-on-Ti impact (cases M1, M2) and report the paper's key numbers and figures.
+
+    python examples/cold-spray-al-ti/run.py [--level 3] [--case M2] [--conduction yes]
+                                            [--np 2] [--out DIR]
+
+Writes the dumps, the figures (paper Figs. 6-9 as PNG) and key_numbers.txt to DIR
+(default examples/cold-spray-al-ti/output/<case>-level<level>[-nocond]).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from axisph.dump import read_dump  # noqa: E402
+from axisph.impact import AL, PAPER, R_STAR, T_C, frame_at, key_numbers, parse_log  # noqa: E402
+from axisph.runner import run_lammps  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+
+
+def field(ax, frame, values, title, cmap="viridis", label=""):
+    sc = ax.scatter(frame["x"] * 1e6, frame["y"] * 1e6, c=values, s=2, cmap=cmap, linewidths=0)
+    plt.colorbar(sc, ax=ax, label=label)
+    ax.set_aspect("equal")
+    ax.set_xlim(0, 26)
+    ax.set_ylim(-10.5, 12)
+    ax.set_xlabel("r (um)")
+    ax.set_ylabel("z (um)")
+    ax.set_title(title, fontsize=9)
+
+
+def figures(frames, log, out: Path, tag: str) -> None:
+    dx, t0 = log["dx"], log["t0"]
+    at = {t: frame_at(frames, t0 + t * 1e-9) for t in (10, 20, 30, 40)}
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for t in (10, 20, 40):
+        f = at[t]
+        axis = f["x"] < dx
+        order = np.argsort(f["y"][axis])
+        axes[0].plot(f["y"][axis][order] * 1e6, f["vy"][axis][order], ".-", ms=3, label=f"{t} ns")
+    axes[0].set_xlabel("z (um), on the axis")
+    axes[0].set_ylabel("u = v_z (m/s)")
+    axes[0].legend(fontsize=8)
+    f = at[20]
+    sec = (f["type"] == AL) & (np.abs(f["x"] - R_STAR) < 0.75 * dx)
+    order = np.argsort(f["y"][sec])
+    axes[1].plot(f["y"][sec][order] * 1e6, f["d_temp"][sec][order] - T_C, "r.-", ms=3)
+    axes[1].set_xlabel("z (um), section r* = 9 um, Al")
+    axes[1].set_ylabel("T (C) at 20 ns")
+    fig.suptitle(f"{tag}: axial velocity on the axis, temperature at r* (paper Fig. 6)")
+    fig.tight_layout()
+    fig.savefig(out / "fig6_profiles.png", dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for t in (10, 20, 30):
+        f = at[t]
+        axis = f["x"] < dx
+        order = np.argsort(f["y"][axis])
+        axes[0].plot(f["y"][axis][order] * 1e6, f["f_sph[4]"][axis][order] / 1e9, ".-", ms=3,
+                     label=f"{t} ns")
+    axes[0].set_xlabel("z (um), on the axis")
+    axes[0].set_ylabel("sig_zz (GPa)")
+    axes[0].legend(fontsize=8)
+    field(axes[1], at[10], at[10]["f_sph[4]"] / 1e9, "sig_zz at 10 ns", "coolwarm", "GPa")
+    fig.suptitle(f"{tag}: axial stress (paper Fig. 7)")
+    fig.tight_layout()
+    fig.savefig(out / "fig7_stress.png", dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    for ax, t in zip(axes, (10, 20, 40)):
+        field(ax, at[t], at[t]["d_temp"] - T_C, f"T at {t} ns", "inferno", "C")
+    fig.suptitle(f"{tag}: temperature (paper Fig. 8)")
+    fig.tight_layout()
+    fig.savefig(out / "fig8_temperature.png", dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    field(axes[0], at[20], np.log10(np.maximum(at[20]["d_epsp"], 1e-3)),
+          "equivalent plastic strain (log10) at 20 ns", "magma", "log10 eps_p")
+    field(axes[1], at[20], at[20]["f_sph[8]"] / 1e9, "von Mises stress at 20 ns", "viridis", "GPa")
+    fig.suptitle(f"{tag}: plastic strain and von Mises stress (paper Fig. 9)")
+    fig.tight_layout()
+    fig.savefig(out / "fig9_plastic.png", dpi=120)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--level", type=int, default=3)
+    parser.add_argument("--case", default="M2", choices=("M1", "M2"))
+    parser.add_argument("--conduction", default="yes", choices=("yes", "no"))
+    parser.add_argument("--np", type=int, default=2)
+    parser.add_argument("--out", type=Path)
+    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                        help="extra deck variable (e.g. alpha=2)")
+    args = parser.parse_args()
+    tag = f"{args.case}-level{args.level}" + ("" if args.conduction == "yes" else "-nocond")
+    out = args.out or HERE / "output" / tag
+    out.mkdir(parents=True, exist_ok=True)
+
+    variables = dict(level=args.level, case=args.case, conduction=args.conduction,
+                     dump="impact.dump")
+    variables.update(dict(item.split("=", 1) for item in args.var))
+    result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
+    if result.returncode != 0 or result.error:
+        raise SystemExit(f"the impact run failed:\n{result.output[-3000:]}")
+    (out / "log.txt").write_text(result.output)
+    log = parse_log(result.output)
+    frames = read_dump(out / "impact.dump")
+    numbers = key_numbers(frames, log)
+    figures(frames, log, out, tag)
+
+    lines = [f"{tag}: {log['n_al']} Al + {log['n_ti']} Ti particles, spacing "
+             f"{log['dx'] * 1e6:.4g} um, {args.np} rank(s), wall time {result.wall:.1f} s",
+             f"{'quantity':36s} {'axisph':>12s}   paper"]
+    for key, value in numbers.values.items():
+        lines.append(f"{key:36s} {value:12.4g}   {PAPER.get(key) or ''}")
+    text = "\n".join(lines)
+    print(text)
+    (out / "key_numbers.txt").write_text(text + "\n")
+    (out / "key_numbers.json").write_text(json.dumps(
+        dict(numbers.values, wall=result.wall, level=args.level, case=args.case,
+             conduction=args.conduction, n=log["n_al"] + log["n_ti"], nprocs=args.np), indent=1))
+    print(f"figures written to {out}")
+
+
+if __name__ == "__main__":
+    main()

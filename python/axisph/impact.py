@@ -1,0 +1,157 @@
+"""Key numbers of the Al-on-Ti impact (CASES.md M1, M2) from its dumps and log."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from .dump import Frame
+
+T_C = 273.15
+R_STAR = 9e-6
+AL, TI = 1, 2
+
+
+@dataclass
+class Thermo:
+    """Columns of the impact deck's thermo output."""
+
+    time: np.ndarray
+    kinetic: np.ndarray
+    internal: np.ndarray
+    total: np.ndarray
+    rate_mean: np.ndarray
+    rate_max: np.ndarray
+
+
+def parse_log(output: str) -> Dict[str, object]:
+    """dx and the thermo table of an ``in.impact`` run; its clock starts at first contact."""
+    info = re.search(r"axisph impact: level (\d+) case (\S+) conduction (\S+) dx (\S+) t0 (\S+) "
+                     r"N_Al (\d+) N_Ti (\d+)", output)
+    if info is None:
+        raise ValueError("not the output of in.impact")
+    rows = []
+    for line in output.splitlines():
+        parts = line.split()
+        if len(parts) == 8 and parts[0].isdigit():
+            try:
+                rows.append([float(p) for p in parts])
+            except ValueError:
+                continue
+    data = np.array(rows)
+    # the clock restarts at the first contact: keep the rows after the restart
+    restart = np.where(np.diff(data[:, 1]) < 0.0)[0]
+    if restart.size:
+        data = data[restart[-1] + 1:]
+    thermo = Thermo(time=data[:, 1], kinetic=data[:, 3], internal=data[:, 4], total=data[:, 5],
+                    rate_mean=data[:, 6], rate_max=data[:, 7])
+    return dict(level=int(info.group(1)), case=info.group(2), conduction=info.group(3),
+                dx=float(info.group(4)), t0=0.0, gap_time=float(info.group(5)),
+                n_al=int(info.group(6)),
+                n_ti=int(info.group(7)), thermo=thermo)
+
+
+def frame_at(frames: List[Frame], t: float) -> Frame:
+    """The dump frame closest in time to t."""
+    return min(frames, key=lambda f: abs(f.time - t))
+
+
+def axis_column(frame: Frame, dx: float) -> np.ndarray:
+    return frame["x"] < dx
+
+
+def interface_height(frame: Frame, r: float, dx: float) -> float:
+    """Height of the plate surface at radius r: the highest Ti particle there."""
+    sel = (frame["type"] == TI) & (np.abs(frame["x"] - r) < dx)
+    return float(frame["y"][sel].max())
+
+
+@dataclass
+class KeyNumbers:
+    """The quantities the paper reports for the impact, with their definitions."""
+
+    values: Dict[str, float] = field(default_factory=dict)
+
+    def __getitem__(self, key: str) -> float:
+        return self.values[key]
+
+
+def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
+    """Evaluate the key numbers at the paper's times after first contact t0."""
+    dx, t0 = log["dx"], log["t0"]
+    thermo: Thermo = log["thermo"]
+    out: Dict[str, float] = {}
+
+    f20 = frame_at(frames, t0 + 20e-9)
+    al = f20["type"] == AL
+    section = al & (np.abs(f20["x"] - R_STAR) < 0.75 * dx)
+    temp = f20["d_temp"][section]
+    out["T_max_rstar_20ns_C"] = float(temp.max() - T_C)
+    bulk = float(np.median(temp))
+    hot = temp > bulk + 0.5 * (temp.max() - bulk)
+    z = f20["y"][section][hot]
+    out["hot_layer_nm"] = float((z.max() - z.min() + dx) * 1e9)
+    out["T_max_al_20ns_C"] = float(f20["d_temp"][al].max() - T_C)
+
+    f10 = frame_at(frames, t0 + 10e-9)
+    ax = axis_column(f10, 1.5 * dx)
+    zi = interface_height(f10, 0.5 * dx, dx)
+    near = ax & (np.abs(f10["y"] - zi) < 1.5 * dx)
+    out["sig_zz_axis_interface_10ns_GPa"] = float(np.mean(f10["f_sph[4]"][near]) / 1e9)
+
+    # plastic flow in the particle: the time after which the mean plastic strain rate of Al
+    # stays below 2 % of its peak
+    rel = thermo.time - t0
+    peak = thermo.rate_mean.max()
+    after = np.where(thermo.rate_mean > 0.02 * peak)[0]
+    out["plastic_flow_stops_ns"] = float(rel[after[-1]] * 1e9) if after.size else float("nan")
+
+    # the layer next to the interface, 5 < r < 13 um, 1 um thick, at 20 ns
+    r, zz = f20["x"], f20["y"]
+    band = al & (r > 5e-6) & (r < 13e-6)
+    layer = np.zeros_like(band)
+    for k in np.where(band)[0]:
+        column = al & (np.abs(r - r[k]) < 0.5 * dx)
+        layer[k] = zz[k] - zz[column].min() < 1e-6
+    rest = al & ~layer
+    out["epsp_layer_20ns"] = float(np.mean(f20["d_epsp"][layer]))
+    out["epsp_rest_20ns"] = float(np.mean(f20["d_epsp"][rest]))
+    out["vm_layer_over_rest_20ns"] = float(np.mean(f20["f_sph[8]"][layer])
+                                           / np.mean(f20["f_sph[8]"][rest]))
+
+    last = frames[-1]
+    ti = last["type"] == TI
+    al_last = last["type"] == AL
+    out["ti_heating_max_K"] = float(last["d_temp"][ti].max() - frames[0]["d_temp"][
+        frames[0]["type"] == TI].max())
+    out["ti_epsp_max"] = float(last["d_epsp"][ti].max())
+    out["height_40ns_um"] = float((last["y"][al_last].max() - last["y"][al_last].min()) * 1e6)
+    out["splat_radius_40ns_um"] = float(last["x"][al_last].max() * 1e6)
+
+    # interpenetration: Al below the local plate surface, in spacings
+    depth = 0.0
+    for k in np.where(al_last)[0]:
+        sel = ti & (np.abs(last["x"] - last["x"][k]) < dx)
+        if sel.any():
+            depth = max(depth, float(last["y"][sel].max() - last["y"][k]))
+    out["max_penetration_dx"] = depth / dx
+
+    ke0 = thermo.kinetic[0]
+    out["energy_error_of_KE0"] = float((thermo.total[-1] - thermo.total[0]) / ke0)
+    out["t_end_ns"] = float((last.time - t0) * 1e9)
+    return KeyNumbers(out)
+
+
+PAPER: Dict[str, Optional[str]] = {
+    "T_max_rstar_20ns_C": "~400 (with conduction), ~600 without",
+    "hot_layer_nm": "< 400",
+    "sig_zz_axis_interface_10ns_GPa": "~ -1.6",
+    "plastic_flow_stops_ns": "~30",
+    "epsp_layer_20ns": "~10 (an order above the rest)",
+    "vm_layer_over_rest_20ns": "~0.5 (halved by softening)",
+    "ti_heating_max_K": "practically none",
+    "ti_epsp_max": "practically none",
+}
