@@ -119,7 +119,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   vector_flag = 1;
-  size_vector = 8;
+  size_vector = 10;
   global_freq = 1;
   extvector = 0;
   comm_forward = NFORWARD;
@@ -130,6 +130,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   tau1 = tau2 = 0.0;
   rate_max = 0.0;
+  heat_viscous = heat_sliding = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
 }
 
@@ -367,18 +368,27 @@ void FixAxisph::final_integrate()
   double *temp = temperature();
   const double *rmass = atom->rmass;
   const double *avheat = pair->viscous_heating();
+  const double *slideheat = pair->sliding_heating();
   const int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
+  double local[2] = {0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    temp[i] += dt * avheat[i] / pair->material(type[i]).cv;
+    temp[i] += dt * (avheat[i] + slideheat[i]) / pair->material(type[i]).cv;
+    local[0] += dt * atom->rmass[i] * avheat[i];
+    local[1] += dt * atom->rmass[i] * slideheat[i];
     if (!(mask[i] & motionbit)) continue;
     const double dtfm = dt / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
   }
+  double all[2];
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double scale = axisym ? TWO_PI : 1.0;
+  heat_viscous += scale * all[0];
+  heat_sliding += scale * all[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -658,13 +668,16 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
 /* ----------------------------------------------------------------------
    1 dt, 2 tau_1, 3 tau_2 (0 where not active), 4 kinetic, 5 internal,
    6 total energy, 7 heat content sum m C_V T, 8 conduction stability number
-   dt max_i sum_j |a_ij| (unstable above 2)
+   dt max_i sum_j |a_ij| (unstable above 2), 9 heat put in by the artificial
+   viscosity and 10 by the contact force along interfaces since the fix was defined
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
 {
   if (n == 0) return update->dt;
   if (n == 7) return update->dt * rate_max;
+  if (n == 8) return heat_viscous;
+  if (n == 9) return heat_sliding;
   if (n == 1) return tau1;
   if (n == 2) return tau2;
   double ke, ie, heat;

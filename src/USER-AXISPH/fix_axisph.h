@@ -61,6 +61,7 @@ class FixAxisph : public Fix {
   double tau1, tau2;
   double **peratom;    // per-atom output: dT/dt, W~
   double rate_max;    // largest conduction rate of an atom, see check_conduction_step()
+  double heat_viscous, heat_sliding;    // heat from the viscosity and the contact sliding
 
   void find_state();
   void init_state();

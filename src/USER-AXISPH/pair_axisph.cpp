@@ -32,14 +32,14 @@ static constexpr double DEFAULT_HFAC = 2.0;
 static constexpr double DEFAULT_AV_ALPHA = 1.0;
 static constexpr double DEFAULT_AV_BETA = 2.0;
 static constexpr double DEFAULT_AV_EPS = 0.01;
-static constexpr int NSUM = 8;    // columns of msum
+static constexpr int NSUM = 9;    // columns of msum
 
 /* ---------------------------------------------------------------------- */
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
     vol(nullptr), wsum(nullptr), wbody(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), lmat(nullptr), comm_array(nullptr), comm_stride(1)
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -89,6 +89,7 @@ PairAxisph::~PairAxisph()
   memory->destroy(msum);
   memory->destroy(strain);
   memory->destroy(avheat);
+  memory->destroy(slideheat);
   memory->destroy(lmat);
 }
 
@@ -301,6 +302,7 @@ void PairAxisph::grow_work_arrays()
   memory->destroy(msum);
   memory->destroy(strain);
   memory->destroy(avheat);
+  memory->destroy(slideheat);
   memory->destroy(lmat);
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
@@ -314,6 +316,7 @@ void PairAxisph::grow_work_arrays()
     memory->create(msum, nmax, NSUM, "pair:msum");
     memory->create(strain, nmax, 5, "pair:strain");
     memory->create(avheat, nmax, "pair:avheat");
+    memory->create(slideheat, nmax, "pair:slideheat");
     memory->create(lmat, nmax, 3, "pair:lmat");
   }
   weights_step = -1;
@@ -548,14 +551,14 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     }
 
     // kinematics: own body in full, a compressed contact pair along its line only
-    double kvr = dvr, kvz = dvz;
+    double kvr = dvr, kvz = dvz, slide = 0.0;
     if (is_contact) {
       const double gsq = dr * dr + dz * dz;
       const double vn = (dvr * dr + dvz * dz) / gsq;
       kvr = vn * dr;
       kvz = vn * dz;
       // the work of the contact force along the interface becomes heat, half to each side
-      heat += 0.5 * (fr * (dvr - kvr) + fz * (dvz - kvz));
+      slide = 0.5 * (fr * (dvr - kvr) + fz * (dvz - kvz));
     }
 
     const bool own_b = both && (newton_pair || b < nlocal);
@@ -577,12 +580,18 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     suma[4] += vol[b] * fz;
     suma[5] += vol[b] * fr;
     suma[6] += vol[b] * heat;
-    if (is_contact) suma[7] += vol[b] * w;
+    if (is_contact) {
+      suma[7] += vol[b] * w;
+      suma[8] += vol[b] * slide;
+    }
     if (own_b) {
       sumb[4] -= vol[a] * fz;
       sumb[5] -= vol[a] * fr;
       sumb[6] += vol[a] * heat;
-      if (is_contact) sumb[7] += vol[a] * w;
+      if (is_contact) {
+        sumb[7] += vol[a] * w;
+        sumb[8] += vol[a] * slide;
+      }
     }
   };
 
@@ -643,6 +652,7 @@ void PairAxisph::finish_forces()
     const double rr = 1.0 / (rho[i] * (axisym ? x[i][0] : 1.0));
     const double fscale = conserve ? rr : 1.0 / ((wbody[i] + sum[7]) * rho[i]);
     avheat[i] = sum[6] * fscale;
+    slideheat[i] = sum[8] * fscale;
 
     double az = sum[4] * fscale;
     double ar = sum[5] * fscale;

@@ -43,8 +43,10 @@ class PairAxisph : public Pair {
   bool mechanics_active() const { return mech_flag != 0; }
   // strain rates eps_zz, eps_rr, eps_tt, eps_zr and spin omega_zr of owned atoms (eq. 9)
   double **strain_rate() const { return strain; }
-  // specific heating rate by the artificial viscosity of owned atoms
+  // specific heating rates of owned atoms by the artificial viscosity and by the
+  // contact force along the interface
   const double *viscous_heating() const { return avheat; }
+  const double *sliding_heating() const { return slideheat; }
   const double *shepard_sum() const { return wsum; }
 
   // largest conduction rate sum_j |a_ij| of an owned atom (dT_i/dt = sum_j a_ij (T_j - T_i))
@@ -92,6 +94,7 @@ class PairAxisph : public Pair {
   double **msum;    // raw sums: du/dz, dv/dr, du/dr, dv/dz, f_z, f_r, viscous heating
   double **strain;  // strain rates and spin of owned atoms
   double *avheat;   // viscous heating of owned atoms
+  double *slideheat;    // heating of owned atoms by the contact force along the interface
   double **lmat;    // kernel gradient correction L = M^-1 (rr, zz, rz) of owned and ghost atoms
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
   double *comm_array;    // array moved by the next forward or reverse communication

@@ -1,0 +1,101 @@
+"""Resolution ladder of the Al-on-Ti impact (paper Fig. 6) with error against run time.
+
+Runs examples/cold-spray-al-ti/run.py for levels 1..N (with and without conduction),
+collects the key numbers, their differences to the finest level run, and writes
+docs/impact-ladder.md with an error-against-run-time plot.
+
+    python bench/impact_ladder.py [--levels 1 2 3 4 5] [--np 2] [--nocond-levels 1 2 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+RUN = ROOT / "examples" / "cold-spray-al-ti" / "run.py"
+OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
+QUANTITIES = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
+              "splat_radius_40ns_um")
+
+
+def run(level: int, conduction: str, nprocs: int) -> dict:
+    tag = f"M2-level{level}" + ("" if conduction == "yes" else "-nocond")
+    out = OUT / tag
+    subprocess.run([sys.executable, str(RUN), "--level", str(level), "--conduction", conduction,
+                    "--np", str(nprocs), "--out", str(out)], check=True)
+    return json.loads((out / "key_numbers.json").read_text())
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--levels", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    parser.add_argument("--nocond-levels", type=int, nargs="*", default=[1, 2, 3])
+    parser.add_argument("--np", type=int, default=2)
+    parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "impact-ladder.md")
+    args = parser.parse_args()
+
+    rows = [run(level, "yes", args.np) for level in args.levels]
+    nocond = [run(level, "no", args.np) for level in args.nocond_levels]
+    finest = rows[-1]
+
+    figs = args.doc.parent / "figures"
+    figs.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for q in QUANTITIES:
+        pts = [(r["wall"], abs(r[q] - finest[q]) / abs(finest[q])) for r in rows[:-1]]
+        ax.loglog([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], "o-", label=q)
+    ax.set_xlabel(f"wall time (s), {args.np} ranks")
+    ax.set_ylabel(f"relative difference to level {finest['level']}")
+    ax.set_title("M2 impact: error against run time")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(figs / "impact_error_time.png", dpi=120)
+    plt.close(fig)
+
+    keys = ("n", "wall", "T_max_rstar_20ns_C", "hot_layer_nm", "sig_zz_axis_interface_10ns_GPa",
+            "plastic_flow_stops_ns", "epsp_layer_20ns", "vm_layer_over_rest_20ns",
+            "ti_heating_max_K", "ti_epsp_max", "height_40ns_um", "splat_radius_40ns_um",
+            "max_penetration_dx", "energy_error_of_KE0")
+    lines = [
+        "# Al-on-Ti impact: the resolution ladder",
+        "",
+        f"Produced by `python bench/impact_ladder.py --levels {' '.join(map(str, args.levels))} "
+        f"--nocond-levels {' '.join(map(str, args.nocond_levels))} --np {args.np}` (each level is "
+        "`python examples/cold-spray-al-ti/run.py --level L`). Case M2: Al at 200 C, Ti at 0 C, "
+        "Johnson-Cook, conduction; times from first contact. Definitions of the quantities are in "
+        "`python/axisph/impact.py`.",
+        "",
+        "## With conduction",
+        "",
+        "| level | " + " | ".join(keys) + " |",
+        "|" + "---|" * (len(keys) + 1),
+    ]
+    for r in rows:
+        lines.append(f"| {r['level']} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |")
+    lines += ["", f"Differences to level {finest['level']} (relative):", "",
+              "| level | " + " | ".join(QUANTITIES) + " |", "|" + "---|" * (len(QUANTITIES) + 1)]
+    for r in rows[:-1]:
+        lines.append(f"| {r['level']} | " + " | ".join(
+            f"{(r[q] - finest[q]) / abs(finest[q]):+.3f}" for q in QUANTITIES) + " |")
+    lines += ["", "![error against run time](figures/impact_error_time.png)", "",
+              "## Without conduction (the paper's curve 9)", "",
+              "| level | " + " | ".join(keys) + " |", "|" + "---|" * (len(keys) + 1)]
+    for r in nocond:
+        lines.append(f"| {r['level']} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |")
+    lines.append("")
+    args.doc.write_text("\n".join(lines))
+    print(f"wrote {args.doc}")
+
+
+if __name__ == "__main__":
+    main()

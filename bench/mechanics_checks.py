@@ -1,0 +1,143 @@
+"""Verification numbers of the mechanics: elastic waves, Hugoniot elastic limit, energy,
+time-step convergence and stability, a hot body at rest.  Writes
+docs/verification-mechanics.md.
+
+    python bench/mechanics_checks.py [--fine]
+
+--fine adds the sphere-on-wall energy check at 0.2 um (about a minute more).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from axisph.dump import read_dump
+from axisph.runner import run_lammps
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from test_mechanics import (AL_K, AL_MU, AL_RHO, C_L, HEL_DECK, SPHERE_REST,  # noqa: E402
+                            wave_front)
+
+PLATE = ROOT / "examples" / "elastic-impact" / "in.plate_impact"
+SPHERE = ROOT / "examples" / "elastic-impact" / "in.sphere_wall"
+
+
+def plate(work: Path, geometry: str, dx: float):
+    column = 0.5 * dx if geometry == "axisymmetric" else 10e-6 + 0.5 * dx
+    res = run_lammps(PLATE, dict(dx=dx, geometry=geometry, dump="plate.dump"), cwd=work)
+    frames = read_dump(work / "plate.dump")
+    plateau = AL_RHO * C_L * 10.0
+    pts, levels = [], []
+    for f in frames:
+        if 0.45e-9 < f.time < 1.3e-9:
+            front, level = wave_front(f, column, dx, plateau)
+            pts.append((f.time, front))
+            if f.time > 0.7e-9:
+                levels.append(level)
+    t, z = np.array(pts).T
+    return np.polyfit(t, z, 1)[0] / C_L - 1.0, np.mean(levels) / plateau - 1.0, res.loop_time
+
+
+def final_line(output: str):
+    line = [x for x in output.splitlines() if x.startswith("final:")][-1].split()
+    return dict(height=float(line[2]), radius=float(line[4]), energy=float(line[6]),
+                viscous=float(line[8]), sliding=float(line[10]))
+
+
+def sphere(work: Path, **variables):
+    res = run_lammps(SPHERE, dict(variables, dump="sphere.dump"), cwd=work)
+    if res.returncode != 0 or res.error:
+        return dict(stable=False, error=res.error or "stopped", time=res.loop_time)
+    rows = [line.split() for line in res.output.splitlines()
+            if line.strip() and line.split()[0].isdigit() and len(line.split()) == 9]
+    ke0, e0 = float(rows[0][3]), float(rows[0][5])
+    out = final_line(res.output)
+    out.update(stable=True, time=res.loop_time, energy_error=(out["energy"] - e0) / ke0,
+               viscous_share=out["viscous"] / ke0, sliding_share=out["sliding"] / ke0)
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--fine", action="store_true")
+    parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "verification-mechanics.md")
+    args = parser.parse_args()
+    lines = ["# Verification of the mechanics", "",
+             "Every number on this page comes from `python bench/mechanics_checks.py"
+             + (" --fine" if args.fine else "") + "` (1 core). The same checks at coarser "
+             "settings run in the test suite (`tests/test_mechanics.py`).", ""]
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        lines += ["## Elastic plate impact (symmetric, 2 x 10 m/s, Al, `examples/elastic-impact/"
+                  "in.plate_impact`)", "",
+                  f"Exact: c_L = {C_L:.1f} m/s, stress plateau rho c_L v = "
+                  f"{AL_RHO * C_L * 10 / 1e6:.1f} MPa. Front: half-plateau point, fitted over "
+                  "0.5-1.25 ns; plateau: mean behind the front. Axisymmetric: on the axis; planar: "
+                  "mid-slab.", "",
+                  "| geometry | spacing (um) | wave speed error | plateau error | loop (s) |",
+                  "|---|---|---|---|---|"]
+        for geometry in ("axisymmetric", "planar"):
+            for dx in (0.5e-6, 0.25e-6):
+                ds, dp, t = plate(work, geometry, dx)
+                lines.append(f"| {geometry} | {dx * 1e6:g} | {ds:+.4f} | {dp:+.4f} | {t:.2f} |")
+                print(lines[-1], flush=True)
+
+        deck = work / "in.hel"
+        deck.write_text(HEL_DECK)
+        run_lammps(deck, cwd=work)
+        f = read_dump(work / "hel.dump")[-1]
+        hel = (AL_K + 4 * AL_MU / 3) * 0.3e9 / (2 * AL_MU)
+        precursor = np.max(-f["f_sph[4]"][f["d_epsp"] == 0.0])
+        lines += ["", "## Hugoniot elastic limit (uniaxial strain, Y = 0.3 GPa, 2 x 100 m/s, "
+                  "0.1 um)", "",
+                  f"Largest elastic sig_zz ahead of the plastic wave: {precursor / 1e6:.1f} MPa; "
+                  f"sig_HEL = (K + 4 mu/3) Y / (2 mu) = {hel / 1e6:.1f} MPa "
+                  f"({precursor / hel - 1:+.3f}).", ""]
+        print(lines[-2], flush=True)
+
+        deck = work / "in.rest"
+        deck.write_text(SPHERE_REST.replace("0.4e-6", "0.2e-6").replace("0.08e-6", "0.04e-6")
+                        .replace("block 0 30 -30 30", "block 0 60 -60 60"))
+        res = run_lammps(deck, cwd=work)
+        vline = [x for x in res.output.splitlines() if x.startswith("vmax")][-1].split()
+        lines += ["## A hot sphere at rest (Al at 200 C, T0 = 20 C, 0.2 um, 20 ns)", "",
+                  f"Largest speed after 20 ns: {max(abs(float(vline[1])), abs(float(vline[2]))):.3g}"
+                  " m/s (goal: below 0.1 m/s); the body starts at its zero-pressure density.", ""]
+        print(lines[-2], flush=True)
+
+        lines += ["## Al sphere on a rigid wall at 550 m/s (mirror-image impact, Johnson-Cook, "
+                  "40 ns)", "",
+                  "Energy error: change of kinetic + internal energy over 40 ns relative to the "
+                  "initial kinetic energy; viscous share: heat from the artificial viscosity over "
+                  "the initial kinetic energy.", "",
+                  "| spacing (um) | kappa1 | alpha | energy error | viscous share | final height "
+                  "(um) | splat radius (um) | loop (s) |", "|---|---|---|---|---|---|---|---|"]
+        spacings = [1.0e-6, 0.5e-6, 0.25e-6] + ([0.2e-6] if args.fine else [])
+        runs = [(dx, 0.3, 1.0) for dx in spacings]
+        runs += [(0.5e-6, k, 1.0) for k in (0.1, 0.15, 0.2, 0.4, 0.45, 0.5)]
+        runs += [(0.5e-6, 0.3, a) for a in (0.5, 2.0)]
+        for dx, kappa1, alpha in runs:
+            r = sphere(work, dx=dx, kappa1=kappa1, alpha=alpha)
+            if not r["stable"]:
+                msg = r["error"].split("Fix axisph:")[-1].split("(src/")[0].strip()
+                lines.append(f"| {dx * 1e6:g} | {kappa1} | {alpha} | unstable: {msg} | | | | "
+                             f"{r['time']:.1f} |")
+            else:
+                lines.append(f"| {dx * 1e6:g} | {kappa1} | {alpha} | {r['energy_error']:+.4f} | "
+                             f"{r['viscous_share']:.4f} | {r['height'] * 1e6:.3f} | "
+                             f"{r['radius'] * 1e6:.3f} | {r['time']:.1f} |")
+            print(lines[-1], flush=True)
+    lines.append("")
+    args.doc.write_text("\n".join(lines))
+    print(f"wrote {args.doc}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,61 @@
+"""Two-body contact and the cold-spray impact: regression, no adhesion, key numbers."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from axisph.dump import read_dump
+from axisph.impact import key_numbers, parse_log
+from conftest import EXAMPLES, REFERENCE, run_deck
+
+IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
+SPHERE = EXAMPLES / "elastic-impact" / "in.sphere_wall"
+REGRESSION = REFERENCE / "impact_M2_level1_10ns.npz"
+COLUMNS = ("x", "y", "vx", "vy", "d_rho", "d_temp", "d_epsp", "f_sph[4]")
+
+
+def test_impact_regression(tmp_path: Path) -> None:
+    run_deck(IMPACT, tmp_path, level=1, tend=10e-9, tdump=10e-9, dump="impact.dump")
+    frame = read_dump(tmp_path / "impact.dump")[-1]
+    assert frame.time == pytest.approx(10e-9, rel=0.02)
+    current = {c: frame[c] for c in COLUMNS}
+    if os.environ.get("AXISPH_REGENERATE"):
+        np.savez_compressed(REGRESSION, id=frame["id"], **current)
+    ref = np.load(REGRESSION)
+    assert np.array_equal(ref["id"], frame["id"])
+    for c in COLUMNS:
+        scale = np.max(np.abs(ref[c]))
+        assert np.max(np.abs(current[c] - ref[c])) <= 1e-8 * scale, c
+
+
+def test_impact_key_numbers_level1(tmp_path: Path) -> None:
+    result = run_deck(IMPACT, tmp_path, level=1, dump="impact.dump")
+    log = parse_log(result.output)
+    numbers = key_numbers(read_dump(tmp_path / "impact.dump"), log)
+    # energy of the two-body impact within 1 % of the impact energy, no interpenetration
+    assert abs(numbers["energy_error_of_KE0"]) < 0.01
+    assert numbers["max_penetration_dx"] <= 1.0
+    # the paper's bounds on the physics at this coarse level: strong compression at the
+    # interface, thermal softening in the hot layer, the plate barely heated
+    assert -2.5 < numbers["sig_zz_axis_interface_10ns_GPa"] < -0.8
+    assert numbers["vm_layer_over_rest_20ns"] < 0.8
+    assert numbers["epsp_layer_20ns"] > 2.0 * numbers["epsp_rest_20ns"]
+    assert numbers["ti_heating_max_K"] < 100.0
+    assert 200.0 < numbers["T_max_rstar_20ns_C"] < 660.0
+
+
+def test_contact_does_not_stick(tmp_path: Path) -> None:
+    # two elastic spheres meet at 2 x 20 m/s (Hertz contact time about 34 ns): they bounce
+    # apart, and once apart nothing pulls them back (no adhesion, eq. 15)
+    run_deck(SPHERE, tmp_path, dx=0.5e-6, v=20.0, strength="elastic", tend=70e-9, tdump=35e-9,
+             dump="spheres.dump")
+    frames = read_dump(tmp_path / "spheres.dump")
+    last = frames[-1]
+    upper, lower = last["type"] == 1, last["type"] == 2
+    gap = last["y"][upper].min() - last["y"][lower].max()
+    assert last["vy"][upper].mean() > 10.0 and last["vy"][lower].mean() < -10.0
+    assert gap > 0.0
