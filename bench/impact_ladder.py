@@ -5,6 +5,7 @@ collects the key numbers, their differences to the finest level run, and writes
 docs/impact-ladder.md with an error-against-run-time plot.
 
     python bench/impact_ladder.py [--levels 1 2 3 4 5] [--np 2] [--nocond-levels 1 2 3]
+                                  [--reanalyze]
 """
 
 from __future__ import annotations
@@ -20,6 +21,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from axisph.dump import read_dump  # noqa: E402
+from axisph.impact import key_numbers, parse_log  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 RUN = ROOT / "examples" / "cold-spray-al-ti" / "run.py"
 OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
@@ -27,12 +31,19 @@ QUANTITIES = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40
               "splat_radius_40ns_um")
 
 
-def run(level: int, conduction: str, nprocs: int) -> dict:
+def run(level: int, conduction: str, nprocs: int, reanalyze: bool = False) -> dict:
     tag = f"M2-level{level}" + ("" if conduction == "yes" else "-nocond")
     out = OUT / tag
-    subprocess.run([sys.executable, str(RUN), "--level", str(level), "--conduction", conduction,
-                    "--np", str(nprocs), "--out", str(out)], check=True)
-    return json.loads((out / "key_numbers.json").read_text())
+    if not reanalyze:
+        subprocess.run([sys.executable, str(RUN), "--level", str(level), "--conduction",
+                        conduction, "--np", str(nprocs), "--out", str(out)], check=True)
+        return json.loads((out / "key_numbers.json").read_text())
+    # recompute the key numbers from the saved dump and log of an earlier run
+    saved = json.loads((out / "key_numbers.json").read_text())
+    log = parse_log((out / "log.txt").read_text())
+    saved.update(key_numbers(read_dump(out / "impact.dump"), log).values)
+    (out / "key_numbers.json").write_text(json.dumps(saved, indent=1))
+    return saved
 
 
 def main() -> None:
@@ -41,10 +52,12 @@ def main() -> None:
     parser.add_argument("--nocond-levels", type=int, nargs="*", default=[1, 2, 3])
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "impact-ladder.md")
+    parser.add_argument("--reanalyze", action="store_true",
+                        help="recompute the key numbers from the saved dumps, do not run")
     args = parser.parse_args()
 
-    rows = [run(level, "yes", args.np) for level in args.levels]
-    nocond = [run(level, "no", args.np) for level in args.nocond_levels]
+    rows = [run(level, "yes", args.np, args.reanalyze) for level in args.levels]
+    nocond = [run(level, "no", args.np, args.reanalyze) for level in args.nocond_levels]
     finest = rows[-1]
 
     figs = args.doc.parent / "figures"
@@ -64,8 +77,8 @@ def main() -> None:
 
     keys = ("n", "wall", "T_max_rstar_20ns_C", "hot_layer_nm", "sig_zz_axis_interface_10ns_GPa",
             "plastic_flow_stops_ns", "epsp_layer_20ns", "vm_layer_over_rest_20ns",
-            "ti_heating_max_K", "ti_epsp_max", "height_40ns_um", "splat_radius_40ns_um",
-            "max_penetration_dx", "energy_error_of_KE0")
+            "ti_heating_max_K", "ti_heating_p99_K", "ti_epsp_max", "height_40ns_um", "splat_radius_40ns_um",
+            "max_penetration_dx", "energy_error_of_KE0", "viscous_heat_of_KE0")
     lines = [
         "# Al-on-Ti impact: the resolution ladder",
         "",

@@ -23,12 +23,14 @@ ROWS = [
     ("epsp_layer_20ns", "eq. plastic strain, layer dz ~ 1 um, 5 < r < 13 um, 20 ns", "~10"),
     ("epsp_rest_20ns", "eq. plastic strain, rest of the particle, 20 ns", "an order lower"),
     ("vm_layer_over_rest_20ns", "von Mises stress, layer / rest, 20 ns", "~0.5"),
-    ("ti_heating_max_K", "largest heating of Ti (K)", "practically none"),
+    ("ti_heating_max_K", "largest heating of Ti at 40 ns (K)", "practically none"),
+    ("ti_heating_p99_K", "99th percentile of the Ti heating at 40 ns (K)", "practically none"),
     ("ti_epsp_max", "largest eq. plastic strain in Ti", "practically none"),
     ("height_40ns_um", "particle height at 40 ns (um)", "(bell shape)"),
     ("splat_radius_40ns_um", "particle radius at 40 ns (um)", ""),
     ("max_penetration_dx", "largest Al penetration below the plate surface (spacings)", "-"),
     ("energy_error_of_KE0", "energy change over 40 ns / initial kinetic energy", "-"),
+    ("viscous_heat_of_KE0", "heat from the artificial viscosity / initial kinetic energy", "-"),
 ]
 
 

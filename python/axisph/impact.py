@@ -48,7 +48,13 @@ def parse_log(output: str) -> Dict[str, object]:
         data = data[restart[-1] + 1:]
     thermo = Thermo(time=data[:, 1], kinetic=data[:, 3], internal=data[:, 4], total=data[:, 5],
                     rate_mean=data[:, 6], rate_max=data[:, 7])
-    return dict(level=int(info.group(1)), case=info.group(2), conduction=info.group(3),
+    shares = re.search(r"axisph energy: kinetic0 (\S+) viscous (\S+) sliding (\S+)", output)
+    heat = dict(viscous_share=float("nan"), sliding_share=float("nan"))
+    if shares is not None:
+        ke0 = float(shares.group(1))
+        heat = dict(viscous_share=float(shares.group(2)) / ke0,
+                    sliding_share=float(shares.group(3)) / ke0)
+    return dict(heat, level=int(info.group(1)), case=info.group(2), conduction=info.group(3),
                 dx=float(info.group(4)), t0=0.0, gap_time=float(info.group(5)),
                 n_al=int(info.group(6)),
                 n_ti=int(info.group(7)), thermo=thermo)
@@ -125,8 +131,10 @@ def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
     last = frames[-1]
     ti = last["type"] == TI
     al_last = last["type"] == AL
-    out["ti_heating_max_K"] = float(last["d_temp"][ti].max() - frames[0]["d_temp"][
-        frames[0]["type"] == TI].max())
+    # heating of the plate over its initial temperature (the median at first contact)
+    t_ti0 = float(np.median(frames[0]["d_temp"][frames[0]["type"] == TI]))
+    out["ti_heating_max_K"] = float(last["d_temp"][ti].max() - t_ti0)
+    out["ti_heating_p99_K"] = float(np.percentile(last["d_temp"][ti], 99.0) - t_ti0)
     out["ti_epsp_max"] = float(last["d_epsp"][ti].max())
     out["height_40ns_um"] = float((last["y"][al_last].max() - last["y"][al_last].min()) * 1e6)
     out["splat_radius_40ns_um"] = float(last["x"][al_last].max() * 1e6)
@@ -142,6 +150,10 @@ def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
     ke0 = thermo.kinetic[0]
     out["energy_error_of_KE0"] = float((thermo.total[-1] - thermo.total[0]) / ke0)
     out["t_end_ns"] = float((last.time - t0) * 1e9)
+    # heat put in by the artificial viscosity and by sliding at the interface, over the
+    # kinetic energy at first contact (the rest is plastic work and stored energy)
+    out["viscous_heat_of_KE0"] = log["viscous_share"]
+    out["sliding_heat_of_KE0"] = log["sliding_share"]
     return KeyNumbers(out)
 
 
@@ -153,5 +165,6 @@ PAPER: Dict[str, Optional[str]] = {
     "epsp_layer_20ns": "~10 (an order above the rest)",
     "vm_layer_over_rest_20ns": "~0.5 (halved by softening)",
     "ti_heating_max_K": "practically none",
+    "ti_heating_p99_K": "practically none",
     "ti_epsp_max": "practically none",
 }

@@ -78,6 +78,13 @@ PairAxisph::~PairAxisph()
     memory->destroy(linear);
     memory->destroy(lam);
   }
+  destroy_work_arrays();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAxisph::destroy_work_arrays()
+{
   memory->destroy(vol);
   memory->destroy(wsum);
   memory->destroy(wbody);
@@ -291,19 +298,7 @@ void PairAxisph::grow_work_arrays()
 {
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
-  memory->destroy(vol);
-  memory->destroy(wsum);
-  memory->destroy(wbody);
-  memory->destroy(qdot);
-  memory->destroy(qrate);
-  memory->destroy(dtemp);
-  memory->destroy(press);
-  memory->destroy(csound);
-  memory->destroy(msum);
-  memory->destroy(strain);
-  memory->destroy(avheat);
-  memory->destroy(slideheat);
-  memory->destroy(lmat);
+  destroy_work_arrays();
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
   memory->create(wbody, nmax, "pair:wbody");

@@ -102,6 +102,7 @@ class PairAxisph : public Pair {
 
   void allocate();
   void grow_work_arrays();
+  void destroy_work_arrays();
   bool weights_current() const;
   void compute_weights();
   template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
