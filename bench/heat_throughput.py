@@ -14,6 +14,7 @@ to docs/performance-heat.md.
 from __future__ import annotations
 
 import argparse
+import re
 import tempfile
 from pathlib import Path
 
@@ -38,6 +39,23 @@ pair_style axisph heatflux {form}
 pair_coeff 1 1 rho0 2700 cv 880 conduction 209
 variable t atom 293.15+100*exp(-((x-40e-6)^2+(y-40e-6)^2)/1e-10)
 set group all d_temp v_t
+run 0
+run {steps}
+"""
+MECH = COMMON + """
+atom_style atomic
+create_box 1 box
+create_atoms 1 box
+neighbor 0.08e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph {geometry} 0.4e-6 dtmax 5e-12
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 conduction {cond} eos mie 73e9 2.0 shear 24.8e9 &
+  strength johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0
+variable t atom 293.15+100*exp(-((x-40e-6)^2+(y-40e-6)^2)/1e-10)
+set group all d_temp v_t
+variable vz atom 1.0*sin(2*PI*y/20e-6)
+velocity all set 0 v_vz 0 units box
 run 0
 run {steps}
 """
@@ -68,7 +86,6 @@ def loop_time(text: str, workdir: Path, nprocs: int) -> float:
     if result.returncode != 0 or result.error:
         raise SystemExit(result.output[-2000:])
     # the last loop is the timed run (the first is run 0)
-    import re
     loops = re.findall(r"Loop time of ([0-9.eE+-]+) on", result.output)
     return float(loops[-1])
 
@@ -93,8 +110,12 @@ def main() -> None:
             n=args.n, steps=args.steps, geometry="axisymmetric", form="conservative", origin=0.5)),
         ("axisph axisymmetric, shepard (paper form)", AXISPH.format(
             n=args.n, steps=args.steps, geometry="axisymmetric", form="shepard", origin=0.5)),
+        ("axisph axisymmetric, mechanics + Johnson-Cook, no conduction", MECH.format(
+            n=args.n, steps=args.steps, geometry="axisymmetric", cond=0, origin=0.5)),
+        ("axisph axisymmetric, mechanics + Johnson-Cook + conduction", MECH.format(
+            n=args.n, steps=args.steps, geometry="axisymmetric", cond=209, origin=0.5)),
     ]
-    natoms = (args.n + 1) ** 2 if False else args.n * args.n
+    natoms = args.n * args.n
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, text in runs:
@@ -118,9 +139,12 @@ def main() -> None:
         lines.append(f"| {name} | {best:.3f} | {rate / 1e6:.2f} | {rate / base:.2f} |")
     lines += [
         "",
-        "axisph evaluates the kernel sums W~ only when the neighbour lists change in a",
-        "heat-only scene (nothing moves the particles), so a step costs one pass over",
-        "the pairs, like sph/heatconduction.",
+        "In a heat-only scene nothing moves the particles, so axisph evaluates the kernel",
+        "sums and the pair conduction weights once per neighbour-list build and a step is",
+        "one pass of multiply-adds over the pairs: no stress, no equation of state, no",
+        "velocity update, no contact pass. The last two rows are the same lattice with the",
+        "mechanics on (small acoustic perturbation, fixed step): what a heat-only scene",
+        "leaves out, and what conduction adds to a mechanical scene.",
         "",
     ]
     args.doc.parent.mkdir(parents=True, exist_ok=True)

@@ -81,6 +81,35 @@ def main() -> None:
         f"Particles at level {args.level}: {fine['n']}; wall time {fine['wall']:.0f} s on "
         f"{fine['nprocs']} ranks.",
         "",
+        "## Where we differ from the paper, and the likely causes",
+        "",
+        "- **Resolution.** The runs here stop at level %d; the paper converges at level 7 and "
+        "shows level 8. The ladder page shows the trends: the temperature at r* falls by about "
+        "25 C a level and the particle keeps flattening, so the level-%d numbers are not "
+        "converged values." % (args.level, args.level),
+        "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
+        "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
+        "level 3), falling as h falls. It heats the whole lower half of the particle and is "
+        "the main reason why our temperatures exceed the paper's at equal resolution."
+        % (100 * fine["viscous_heat_of_KE0"], args.level,
+           100 * (coarse or fine)["viscous_heat_of_KE0"]),
+        "- **Interface heating without conduction.** Without conduction the first particle "
+        "layers at the interface heat far above the paper's ~600 C (the heat of the viscosity "
+        "between approaching contact pairs and of the sliding work concentrates there); with "
+        "conduction this heat spreads into both bodies. The plate's surface layer heats by "
+        "conduction from the hot Al (the exact contact temperature of Al at 200 C on Ti at 0 C "
+        "is 151 K above the Ti) plus that interface heat, which is why the Ti heating is not "
+        "'practically none' as in the paper; the bulk of the plate stays cold.",
+        "- **Localisation.** The plastic strain in the interface layer is about 3-4 times that "
+        "of the rest and grows with resolution, but stays below the paper's ~10: the shear "
+        "band is a few spacings wide at these levels. The von Mises stress there is lowered by "
+        "thermal softening, as in the paper.",
+        "- **Interface stress.** sig_zz at the interface oscillates in time and space (the paper "
+        "reports the oscillations too), so the value at 10 ns (mean of the particles within "
+        "1.5 spacings of the interface on the axis) scatters between levels.",
+        "- Energy (kinetic + internal) is conserved within 1 % of the impact energy and no Al "
+        "particle ends below the plate surface at any level.",
+        "",
         "## Figures (level %d)" % args.level,
         "",
         "![u(z) on the axis and T(z) at r*](figures/impact_fig6_profiles.png)",

@@ -4,7 +4,8 @@ docs/verification-mechanics.md.
 
     python bench/mechanics_checks.py [--fine]
 
---fine adds the sphere-on-wall energy check at 0.2 um (about a minute more).
+--fine adds the sphere-on-wall energy check at 0.1 um (about ten minutes more).
+The sphere runs use 2 MPI ranks.
 """
 
 from __future__ import annotations
@@ -51,8 +52,8 @@ def final_line(output: str):
                 viscous=float(line[8]), sliding=float(line[10]))
 
 
-def sphere(work: Path, **variables):
-    res = run_lammps(SPHERE, dict(variables, dump="sphere.dump"), cwd=work)
+def sphere(work: Path, nprocs: int = 2, **variables):
+    res = run_lammps(SPHERE, dict(variables, dump="sphere.dump"), nprocs=nprocs, cwd=work)
     if res.returncode != 0 or res.error:
         return dict(stable=False, error=res.error or "stopped", time=res.loop_time)
     rows = [line.split() for line in res.output.splitlines()
@@ -71,7 +72,8 @@ def main() -> None:
     args = parser.parse_args()
     lines = ["# Verification of the mechanics", "",
              "Every number on this page comes from `python bench/mechanics_checks.py"
-             + (" --fine" if args.fine else "") + "` (1 core). The same checks at coarser "
+             + (" --fine" if args.fine else "") + "` (the sphere runs on 2 ranks, the rest on "
+             "1). The same checks at coarser "
              "settings run in the test suite (`tests/test_mechanics.py`).", ""]
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -118,8 +120,8 @@ def main() -> None:
                   "initial kinetic energy; viscous share: heat from the artificial viscosity over "
                   "the initial kinetic energy.", "",
                   "| spacing (um) | kappa1 | alpha | energy error | viscous share | final height "
-                  "(um) | splat radius (um) | loop (s) |", "|---|---|---|---|---|---|---|---|"]
-        spacings = [1.0e-6, 0.5e-6, 0.25e-6] + ([0.2e-6] if args.fine else [])
+                  "(um) | splat radius (um) | loop (s), 2 ranks |", "|---|---|---|---|---|---|---|---|"]
+        spacings = [1.0e-6, 0.5e-6, 0.25e-6] + ([0.1e-6] if args.fine else [])
         runs = [(dx, 0.3, 1.0) for dx in spacings]
         runs += [(0.5e-6, k, 1.0) for k in (0.1, 0.15, 0.2, 0.4, 0.45, 0.5)]
         runs += [(0.5e-6, 0.3, a) for a in (0.5, 2.0)]
