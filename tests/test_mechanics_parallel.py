@@ -54,6 +54,7 @@ def test_impact_independent_of_ranks_and_newton(tmp_path: Path, nprocs: int, new
 RESTART_VARIABLES = """
 variable dx index 0.5e-6
 variable kappa1 index 0.3
+variable alpha index 1.0
 variable temp index 293.15
 variable strength index "johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0"
 """
