@@ -27,6 +27,27 @@ from test_mechanics import (AL_K, AL_MU, AL_RHO, C_L, HEL_DECK, SPHERE_REST,  # 
                             wave_front)
 
 PLATE = ROOT / "examples" / "elastic-impact" / "in.plate_impact"
+NOTES = """
+## Notes
+
+- At 0.1 um the mirror-image impact develops a jet along the contact plane (particles
+  at r ~ 25 um moving at ~2000 m/s at 13-25 ns) that heats past the melting point
+  (Y = 0) to several thousand kelvin, mostly by the artificial viscosity; the run then
+  stops with the temperature or density check naming the atom. The energy goal at
+  0.1 um is therefore not met here; at 0.25 um the energy error is 0.3 %. The
+  jet needs the tensile-instability and fracture work of the stability issue.
+- The artificial viscosity takes 70 % (1 um) to 39 % (0.25 um) of the impact energy
+  as heat and falls with h; alpha = 0.5 and 2 change the final height by -11 % and
+  +14 % at 0.5 um (the table above).
+- Checks in the test suite with their measured values: rigid rotation of a
+  pre-stressed disc over a quarter turn keeps the von Mises stress to 1.5e-13
+  everywhere (exact rotation of the Jaumann spin term, corrected gradients);
+  a uniformly compressed cylinder keeps its stress uniform up to the axis to
+  round-off with `momentum shepard` and to 2e-3 with the default (the lattice
+  error of the kernel's second moment); Johnson-Cook Y(eps_p, epsdot_p, T) equals
+  the formula to 1e-12 at 144 points including T >= Tm and epsdot_p < epsdot0;
+  a run with kappa1 = 0.7 stops with an error naming atom and step.
+"""
 SPHERE = ROOT / "examples" / "elastic-impact" / "in.sphere_wall"
 
 
@@ -136,7 +157,7 @@ def main() -> None:
                              f"{r['viscous_share']:.4f} | {r['height'] * 1e6:.3f} | "
                              f"{r['radius'] * 1e6:.3f} | {r['time']:.1f} |")
             print(lines[-1], flush=True)
-    lines.append("")
+    lines.append(NOTES)
     args.doc.write_text("\n".join(lines))
     print(f"wrote {args.doc}")
 

@@ -490,7 +490,8 @@ void FixAxisph::initial_integrate(int)
 void FixAxisph::end_of_step()
 {
   check_state();
-  update_timestep();
+  // a heat-only scene keeps its step: density and conductivity do not change
+  if (pair->mechanics_active()) update_timestep();
   if (pair->conduction_rate_step() == update->ntimestep) check_conduction_step();
   fill_peratom();
 }
@@ -518,7 +519,13 @@ void FixAxisph::fill_peratom()
     double *out = peratom[i];
     out[0] = heat ? dtemp[i] : 0.0;
     out[1] = wsum[i];
-    const double p = mech ? mat.pressure(rho[i], temp[i]) : 0.0;
+    out[8] = mat.energy(rho[i], temp[i]);
+    if (!mech) {
+      // no stress in a heat-only scene
+      out[2] = out[3] = out[4] = out[5] = out[6] = out[7] = out[9] = 0.0;
+      continue;
+    }
+    const double p = mat.pressure(rho[i], temp[i]);
     const double stt = -(szz[i] + srr[i]);
     out[2] = p;
     out[3] = szz[i] - p;
@@ -526,7 +533,6 @@ void FixAxisph::fill_peratom()
     out[5] = stt - p;
     out[6] = szr[i];
     out[7] = sqrt(1.5 * (szz[i] * szz[i] + srr[i] * srr[i] + stt * stt + 2.0 * szr[i] * szr[i]));
-    out[8] = mat.energy(rho[i], temp[i]);
     out[9] = (mat.strength.kind == Axisph::Strength::ELASTIC)
         ? 0.0
         : mat.strength.yield(epsp[i], epsdotp[i], temp[i]);
