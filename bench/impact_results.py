@@ -66,8 +66,9 @@ def main() -> None:
         f"Ours: `python examples/cold-spray-al-ti/run.py --level L` (2 ranks), the runs of "
         f"`python bench/impact_ladder.py`; this page by `python bench/impact_results.py --level "
         f"{args.level} --nocond-level {args.nocond_level}`. The paper shows its figures at level 8 "
-        f"and calls level 7 converged; levels 6-8 did not fit in this session's time (see the "
-        f"ladder page for the trend with resolution). Definitions: `python/axisph/impact.py`.",
+        f"and calls level 7 converged; levels above {args.level} did not fit in this session's "
+        f"time (see the ladder page for the trend with resolution). Definitions: "
+        f"`python/axisph/impact.py`.",
         "",
         f"| quantity | paper | level {args.level} | level 3 | level {args.nocond_level} no "
         f"conduction | level {args.nocond_level} with |",

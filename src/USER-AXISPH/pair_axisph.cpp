@@ -1032,5 +1032,6 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairAxisph::memory_usage()
 {
-  return 5.0 * nmax * sizeof(double);
+  const double per_atom = 6.0 + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 : 0.0);
+  return (per_atom * nmax + (double) stencil.size()) * sizeof(double);
 }
