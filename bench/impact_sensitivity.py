@@ -1,0 +1,62 @@
+"""Sensitivity of the M2 impact's key numbers to the numerical parameters.
+
+Runs examples/cold-spray-al-ti/run.py at one level for the artificial viscosity alpha
+(beta = 2 alpha), h / spacing, the interface conductivity rule and kappa1 halved, and
+writes docs/impact-sensitivity.md.
+
+    python bench/impact_sensitivity.py [--level 3] [--np 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+RUN = ROOT / "examples" / "cold-spray-al-ti" / "run.py"
+OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
+CASES = [("reference", []), ("alpha = 0.5", ["alpha=0.5"]), ("alpha = 2", ["alpha=2.0"]),
+         ("h = 1.6 spacings", ["hfac=1.6"]), ("h = 1.3 spacings", ["hfac=1.3"]),
+         ("linear interface rule", ["rule=linear"]), ("kappa1 = 0.15", ["kappa1=0.15"])]
+KEYS = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
+        "splat_radius_40ns_um", "viscous_heat_of_KE0", "energy_error_of_KE0", "wall")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--level", type=int, default=3)
+    parser.add_argument("--np", type=int, default=2)
+    parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "impact-sensitivity.md")
+    args = parser.parse_args()
+    rows = []
+    for name, variables in CASES:
+        out = OUT / f"sensitivity-level{args.level}-{len(rows)}"
+        cmd = [sys.executable, str(RUN), "--level", str(args.level), "--np", str(args.np),
+               "--out", str(out)]
+        for v in variables:
+            cmd += ["--var", v]
+        result = subprocess.run(cmd, capture_output=True, text=True)
+        if result.returncode != 0:
+            rows.append((name, None, result.stdout[-300:] + result.stderr[-300:]))
+            continue
+        rows.append((name, json.loads((out / "key_numbers.json").read_text()), ""))
+        print(name, {k: rows[-1][1][k] for k in KEYS}, flush=True)
+    lines = ["# Sensitivity of the impact to the numerical parameters", "",
+             f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}` (case M2, "
+             f"level {args.level}; the issue asks for level 6, which costs 15 min a run here).",
+             "", "| variant | " + " | ".join(KEYS) + " |", "|" + "---|" * (len(KEYS) + 1)]
+    for name, data, err in rows:
+        if data is None:
+            lines.append(f"| {name} | stopped: {err.strip().splitlines()[-1] if err else ''} |")
+        else:
+            lines.append(f"| {name} | " + " | ".join(f"{data[k]:.4g}" for k in KEYS) + " |")
+    lines.append("")
+    args.doc.write_text("\n".join(lines))
+    print(f"wrote {args.doc}")
+
+
+if __name__ == "__main__":
+    main()
