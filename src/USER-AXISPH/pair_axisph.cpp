@@ -768,7 +768,6 @@ void PairAxisph::compute_weights()
     if (moments) communicate(lmat[0], true, 3);
   }
   communicate(wsum, false);
-  if (mech_flag) communicate(wbody, false);
   if (moments) {
     // L = M^-1, the kernel gradient correction; a degenerate M (too few neighbours)
     // falls back to the Shepard-like scalar 2 / trace M
