@@ -128,6 +128,33 @@ CASES.update({
                              "motion group walls does not exist"),
 })
 
+STATE = "fix sph_STATE all property/atom d_rho d_temp d_szz d_srr d_szr d_epsp {last}\n"
+CASES.update({
+    "state fix of another style": (deck(fix="fix sph_STATE all nve\n" + FIX),
+                                   "fix sph_STATE exists and is not a fix property/atom"),
+    "state fix without rmass": (deck(fix=STATE.format(last="d_epsdotp ghost yes") + FIX),
+                                "fix sph_STATE must define rmass"),
+    "state fix without ghost": (deck(fix=STATE.format(last="d_epsdotp rmass") + FIX),
+                                "must be defined with 'ghost yes'"),
+    "state fix lacks a property": (deck(fix=STATE.format(last="rmass ghost yes") + FIX),
+                                   "per-atom property d_epsdotp is missing"),
+    "second integrator": (deck(fix=FIX + "fix nve all nve\n"),
+                          "fix nve (nve) integrates some of them too"),
+    "second integrator on the motion group": (
+        deck(fix="group left region box\nfix sph all axisph axisymmetric 0.4e-6 motion left\n"
+                 "fix move left move linear 0 0 NULL\n"), "fix move (move) integrates"),
+    "units metal": (deck().replace("units si", "units metal"),
+                    "without force or energy conversion factors (si, cgs, micro, nano), got units"
+                    " metal"),
+})
+
+
+def test_error_cases_are_distinct() -> None:
+    """Every case is a different input and expects its own message."""
+    decks = [text for text, _ in CASES.values()]
+    assert len(set(decks)) == len(decks) == len(CASES)
+    print(f"{len(CASES)} distinct bad-input cases")
+
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_bad_input(tmp_path: Path, name: str) -> None:

@@ -62,3 +62,26 @@ def test_contact_does_not_stick(tmp_path: Path) -> None:
     gap = last["y"][upper].min() - last["y"][lower].max()
     assert last["vy"][upper].mean() > 10.0 and last["vy"][lower].mean() < -10.0
     assert gap > 0.0
+
+
+def test_killed_impact_resumes_from_its_restart_file(tmp_path: Path) -> None:
+    """The impact deck writes restart files; a run that stopped at 5 ns continues from the
+    newer one (-var resume) to the state of an uninterrupted run."""
+    common = dict(level=1, tdump=1e-9, restart=50)
+    straight = tmp_path / "straight"
+    killed = tmp_path / "killed"
+    straight.mkdir()
+    killed.mkdir()
+    run_deck(IMPACT, straight, tend=8e-9, dump="impact.dump", **common)
+    run_deck(IMPACT, killed, tend=5e-9, dump="impact.dump", **common)
+    newer = max("ab", key=lambda s: (killed / f"impact.restart.{s}").stat().st_mtime_ns)
+    run_deck(IMPACT, killed, tend=8e-9, dump="impact.dump", resume=newer, **common)
+    a = read_dump(straight / "impact.dump")[-1]
+    b = read_dump(killed / "impact.dump")[-1]
+    assert a.time == b.time
+    ia, ib = np.argsort(a["id"]), np.argsort(b["id"])
+    assert np.array_equal(a["id"][ia], b["id"][ib])
+    for c in COLUMNS:
+        scale = np.max(np.abs(a[c]))
+        # the restart rebalances the ranks' boxes: round-off of the summation order only
+        assert np.max(np.abs(a[c][ia] - b[c][ib])) <= 1e-10 * scale, c

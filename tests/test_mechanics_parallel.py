@@ -60,23 +60,71 @@ variable strength index "johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.
 """
 
 
-def test_impact_restart_continues(tmp_path: Path) -> None:
+STATE = ("fix sph_STATE all property/atom d_rho d_temp d_szz d_srr d_szr d_epsp d_epsdotp"
+         " rmass ghost yes\n")
+DATA_SETUP = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+atom_modify map array
+comm_style tiled
+"""
+
+
+def split_sphere_deck():
+    """The sphere deck up to its output, and its style commands (to re-declare on resume)."""
     deck = Path(SPHERE).read_text()
     head = deck.split("compute     zmin")[0]
     styles = "\n".join(line for line in head.splitlines()
                        if line.startswith(("fix         sph", "pair_style", "pair_coeff")))
-    out = "dump d all custom 60 {name} id x y vx vy d_temp d_epsp\ndump_modify d format float %.15g\n"
-    straight = head + "run 60\n" + out.format(name="straight.dump") + "run 60\n"
-    first = head + "run 60\nwrite_restart half.restart\n"
+    return head, styles
+
+
+def compare_last_frames(tmp_path: Path, step_straight: int, step_resumed: int, tol: float):
+    a = read_dump(tmp_path / "straight.dump")[-1]
+    b = read_dump(tmp_path / "resumed.dump")[-1]
+    assert (a.step, b.step) == (step_straight, step_resumed)
+    ia, ib = np.argsort(a["id"]), np.argsort(b["id"])
+    assert np.array_equal(a["id"][ia], b["id"][ib])
+    for c in ("x", "y", "vx", "vy", "d_temp", "d_epsp", "d_rho", "f_sph[4]"):
+        scale = max(np.max(np.abs(a[c])), 1e-300)
+        assert np.max(np.abs(a[c][ia] - b[c][ib])) <= tol * scale, c
+
+
+OUT = ("dump d all custom 20 {name} id x y vx vy d_temp d_epsp d_rho f_sph[4]\n"
+       "dump_modify d format float %.15g\n")
+
+
+@pytest.mark.parametrize("ranks", [(1, 1), (2, 2), (2, 1)])
+def test_impact_restart_continues(tmp_path: Path, ranks) -> None:
+    """write_restart in the middle of the impact (contact starts near step 36) and read_restart (also on another rank
+    count) continue as the uninterrupted run."""
+    head, styles = split_sphere_deck()
+    straight = head + "run 80\n" + OUT.format(name="straight.dump") + "run 60\n"
+    first = head + "run 80\nwrite_restart half.restart\n"
     second = (RESTART_VARIABLES + "read_restart half.restart\nneighbor 0.1e-6 bin\n"
               "neigh_modify every 1 delay 0 check yes\n" + styles + "\n"
-              + out.format(name="resumed.dump") + "run 60\n")
+              + OUT.format(name="resumed.dump") + "run 60\n")
+    for text, name, n in ((straight, "in.straight", ranks[0]), (first, "in.first", ranks[0]),
+                          (second, "in.second", ranks[1])):
+        result = run_text(text, tmp_path, nprocs=n, name=name)
+        assert result.returncode == 0 and not result.error, result.output[-2000:]
+    # the same ranks continue to round-off; another rank count sums in another order
+    compare_last_frames(tmp_path, 140, 140, 1e-12 if ranks[0] == ranks[1] else 1e-10)
+
+
+def test_impact_data_file_continues(tmp_path: Path) -> None:
+    """write_data keeps the per-atom state (density, temperature, stress, plastic strain,
+    mass); read_data into a predefined state fix continues as the uninterrupted run."""
+    head, styles = split_sphere_deck()
+    straight = head + "run 80\n" + OUT.format(name="straight.dump") + "run 60\n"
+    first = head + "run 80\nwrite_data half.data\n"
+    second = (RESTART_VARIABLES + DATA_SETUP + STATE
+              + "read_data half.data fix sph_STATE NULL sph_STATE\n"
+              "neighbor 0.1e-6 bin\nneigh_modify every 1 delay 0 check yes\n"
+              + styles + "\n" + OUT.format(name="resumed.dump") + "run 60\n")
     for text, name in ((straight, "in.straight"), (first, "in.first"), (second, "in.second")):
         result = run_text(text, tmp_path, name=name)
         assert result.returncode == 0 and not result.error, result.output[-2000:]
-    a = read_dump(tmp_path / "straight.dump")[-1]
-    b = read_dump(tmp_path / "resumed.dump")[-1]
-    assert a.step == b.step == 120
-    assert np.array_equal(a["id"], b["id"])
-    for c in ("x", "y", "vx", "vy", "d_temp", "d_epsp"):
-        assert np.max(np.abs(a[c] - b[c])) <= 1e-9 * max(np.max(np.abs(a[c])), 1e-300)
+    compare_last_frames(tmp_path, 140, 60, 1e-12)

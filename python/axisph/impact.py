@@ -48,12 +48,14 @@ def parse_log(output: str) -> Dict[str, object]:
         data = data[restart[-1] + 1:]
     thermo = Thermo(time=data[:, 1], kinetic=data[:, 3], internal=data[:, 4], total=data[:, 5],
                     rate_mean=data[:, 6], rate_max=data[:, 7])
-    shares = re.search(r"axisph energy: kinetic0 (\S+) viscous (\S+) sliding (\S+)", output)
+    # the kinetic energy at contact is printed at contact (older logs: with the shares)
+    kinetic = re.search(r"axisph (?:contact|energy): kinetic0 (\S+)", output)
+    shares = re.search(r"axisph energy: (?:kinetic0 \S+ )?viscous (\S+) sliding (\S+)", output)
     heat = dict(viscous_share=float("nan"), sliding_share=float("nan"))
-    if shares is not None:
-        ke0 = float(shares.group(1))
-        heat = dict(viscous_share=float(shares.group(2)) / ke0,
-                    sliding_share=float(shares.group(3)) / ke0)
+    if shares is not None and kinetic is not None:
+        ke0 = float(kinetic.group(1))
+        heat = dict(viscous_share=float(shares.group(1)) / ke0,
+                    sliding_share=float(shares.group(2)) / ke0)
     return dict(heat, level=int(info.group(1)), case=info.group(2), conduction=info.group(3),
                 dx=float(info.group(4)), t0=0.0, gap_time=float(info.group(5)),
                 n_al=int(info.group(6)),

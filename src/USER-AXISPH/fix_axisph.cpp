@@ -139,7 +139,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 FixAxisph::~FixAxisph()
 {
   if (modify->nfix) atom->delete_callback(id, Atom::GROW);
-  if (id_state && modify->nfix) modify->delete_fix(id_state);
+  if (id_state && modify->nfix && modify->get_fix_by_id(id_state)) modify->delete_fix(id_state);
   delete[] id_state;
   memory->destroy(peratom);
 }
@@ -153,7 +153,9 @@ int FixAxisph::setmask()
 
 /* ----------------------------------------------------------------------
    create the per-atom state; a fix of the same ID defined after read_restart
-   gets the values back from the restart file
+   gets the values back from the restart file.  A fix property/atom with the
+   ID <id>_STATE defined before read_data (to read the section write_data
+   wrote) is adopted instead of creating a new one.
 ------------------------------------------------------------------------- */
 
 void FixAxisph::post_constructor()
@@ -161,7 +163,27 @@ void FixAxisph::post_constructor()
   if (modify->get_fix_by_style("^axisph$").size() > 1)
     error->all(FLERR, "Only one fix axisph may be defined");
 
-  std::string cmd = fmt::format("{}_STATE all property/atom", id);
+  // masses are per atom (rmass); a per-type mass of 1 for types without one
+  // lets read_data accept the Masses section that write_data writes
+
+  if (atom->mass)
+    for (int itype = 1; itype <= atom->ntypes; itype++)
+      if (!atom->mass_setflag[itype]) atom->set_mass(FLERR, itype, 1.0);
+
+  id_state = utils::strdup(std::string(id) + "_STATE");
+  Fix *existing = modify->get_fix_by_id(id_state);
+  if (existing) {
+    if (strcmp(existing->style, "property/atom") != 0)
+      error->all(FLERR, "Fix axisph: fix {} exists and is not a fix property/atom", id_state);
+    if (!atom->rmass_flag)
+      error->all(FLERR, "Fix axisph: fix {} must define rmass", id_state);
+    if (existing->comm_border == 0)
+      error->all(FLERR, "Fix axisph: fix {} must be defined with 'ghost yes'", id_state);
+    find_state();
+    return;
+  }
+
+  std::string cmd = fmt::format("{} all property/atom", id_state);
   for (const char *name : STATE_NAMES) {
     int flag, cols;
     if (atom->find_custom(name, flag, cols) >= 0)
@@ -170,8 +192,6 @@ void FixAxisph::post_constructor()
   }
   if (!atom->rmass_flag) cmd += " rmass";
   cmd += " ghost yes";
-
-  id_state = utils::strdup(std::string(id) + "_STATE");
   modify->add_fix(cmd);
   find_state();
 }
@@ -233,8 +253,44 @@ void FixAxisph::init()
   if (!modify->get_fix_by_id(id_state))
     error->all(FLERR, "Fix axisph: internal fix {} was deleted", id_state);
   find_state();
+  check_units();
+  check_integrators();
   check_positions();
   init_state();
+}
+
+/* ----------------------------------------------------------------------
+   the integration and the material models take F = m a and energies in
+   the units of the pair coefficients: no conversion factors
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_units()
+{
+  if (force->ftm2v != 1.0 || force->mvv2e != 1.0)
+    error->all(FLERR, "Fix axisph requires a units style without force or energy conversion "
+               "factors (si, cgs, micro, nano), got units {}", update->unit_style);
+}
+
+/* ----------------------------------------------------------------------
+   a second time integrator on atoms this fix moves would move them twice
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_integrators()
+{
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (auto *other : modify->get_fix_list()) {
+    if (other == this || !other->time_integrate) continue;
+    int mine = 0;
+    for (int i = 0; i < nlocal; i++)
+      if ((mask[i] & motionbit) && (mask[i] & other->groupbit)) mine = 1;
+    int any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR, "Fix axisph integrates the atoms of its motion group, and fix {} ({}) "
+                 "integrates some of them too; exclude them with the motion keyword", other->id,
+                 other->style);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -65,6 +65,8 @@ class FixAxisph : public Fix {
 
   void find_state();
   void init_state();
+  void check_units();
+  void check_integrators();
   void check_positions();
   void check_state();
   void update_timestep();
