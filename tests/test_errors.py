@@ -143,6 +143,10 @@ CASES.update({
     "second integrator on the motion group": (
         deck(fix="group left region box\nfix sph all axisph axisymmetric 0.4e-6 motion left\n"
                  "fix move left move linear 0 0 NULL\n"), "fix move (move) integrates"),
+    "unknown heat scheme": (deck(fix="fix sph all axisph planar 0.4e-6 heat implicit\n"),
+                            "heat must be explicit, subcycle or rkl2, got implicit"),
+    "no step limit at all": (deck(coeffs="pair_coeff * * rho0 2700 cv 880\n"),
+                             "no time step limit applies (no mechanics, no conduction)"),
     "units metal": (deck().replace("units si", "units metal"),
                     "without force or energy conversion factors (si, cgs, micro, nano), got units"
                     " metal"),

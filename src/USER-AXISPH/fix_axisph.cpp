@@ -16,6 +16,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "pair_axisph.h"
 #include "update.h"
 
@@ -64,6 +65,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   dtmax = 0.0;
   temp_init = DEFAULT_TEMP;
 
+  heat_scheme = EXPLICIT;
   rho_lo = DEFAULT_RHO_LO;
   rho_hi = DEFAULT_RHO_HI;
   motionbit = groupbit;
@@ -100,6 +102,18 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
         motionbit = group->bitmask[igroup_motion];
       }
       iarg += 2;
+    } else if (key == "heat") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix axisph heat", error);
+      if (strcmp(arg[iarg + 1], "explicit") == 0)
+        heat_scheme = EXPLICIT;
+      else if (strcmp(arg[iarg + 1], "subcycle") == 0)
+        heat_scheme = SUBCYCLE;
+      else if (strcmp(arg[iarg + 1], "rkl2") == 0)
+        heat_scheme = RKL2;
+      else
+        error->all(FLERR, "Fix axisph: heat must be explicit, subcycle or rkl2, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "rhoratio") {
       rho_lo = value(1);
       rho_hi = value(2);
@@ -119,7 +133,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   vector_flag = 1;
-  size_vector = 10;
+  size_vector = 11;
   global_freq = 1;
   extvector = 0;
   comm_forward = NFORWARD;
@@ -130,6 +144,8 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   tau1 = tau2 = 0.0;
   rate_max = 0.0;
+  nstages = 0;
+  comm_temp_only = 0;
   heat_viscous = heat_sliding = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
 }
@@ -463,12 +479,116 @@ void FixAxisph::advance_state()
   const bool heat = pair->heat_active();
   const bool mech = pair->mechanics_active();
 
+  if (heat && heat_scheme != EXPLICIT) {
+    conduction_stages(mech);
+    return;
+  }
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (mech) update_mechanics(i, dt);
     if (heat) temp[i] += dt * dtemp[i];
   }
 }
+
+/* ----------------------------------------------------------------------
+   a step whose conduction takes several stages of the conduction operator L
+   with the pair weights of this step, so that tau_2 does not limit the step:
+   - subcycle: n = ceil(dt / tau_2) explicit steps of dt / n
+   - rkl2: the second-order Runge-Kutta-Legendre super time step (Meyer,
+     Balsara, Aslam, J. Comput. Phys. 257, 2014) with s stages, s the
+     smallest with dt <= dt_e (s^2 + s - 2) / 4, where dt_e = 1 / max_i
+     sum_j |a_ij| is the Gershgorin bound of the explicit step
+   The mechanics of the step (evaluated at T^n) adds its heating to the result.
+------------------------------------------------------------------------- */
+
+void FixAxisph::conduction_stages(bool mech)
+{
+  const double dt = update->dt;
+  double *temp = temperature();
+  const double *dtemp = pair->temperature_rate();
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  t0.resize(nlocal);
+  l0.resize(nlocal);
+  yprev.resize(nlocal);
+  ycur.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    t0[i] = temp[i];
+    l0[i] = dtemp[i];
+  }
+  const double local = pair->conduction_rate();
+  MPI_Allreduce(&local, &rate_max, 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // the conduction operator of the current ycur, into dtemp
+  auto evaluate = [&]() {
+    for (int i = 0; i < nlocal; i++) temp[i] = ycur[i];
+    comm_temp_only = 1;
+    comm->forward_comm(this, 1);
+    comm_temp_only = 0;
+    pair->conduction_stage();
+  };
+
+  if (heat_scheme == SUBCYCLE) {
+    nstages = subcycles();
+    const double h = dt / nstages;
+    for (int i = 0; i < nlocal; i++)
+      ycur[i] = t0[i] + ((mask[i] & groupbit) ? h * l0[i] : 0.0);
+    for (int k = 1; k < nstages; k++) {
+      evaluate();
+      for (int i = 0; i < nlocal; i++)
+        if (mask[i] & groupbit) ycur[i] += h * dtemp[i];
+    }
+    finish_stages(mech);
+    return;
+  }
+
+  int s = static_cast<int>(ceil(sqrt(4.0 * dt * rate_max + 2.25) - 0.5));
+  s = std::max(s, 2);
+  nstages = s;
+
+  auto b = [](int j) { return (j < 2) ? 1.0 / 3.0 : (j * j + j - 2.0) / (2.0 * j * (j + 1.0)); };
+  const double w1 = 4.0 / (s * s + s - 2.0);
+
+  // stage 1; yprev = Y_0 = T^n, ycur = Y_1
+  for (int i = 0; i < nlocal; i++) {
+    yprev[i] = t0[i];
+    ycur[i] = t0[i] + ((mask[i] & groupbit) ? b(1) * w1 * dt * l0[i] : 0.0);
+  }
+  for (int j = 2; j <= s; j++) {
+    evaluate();
+    const double mu = (2.0 * j - 1.0) / j * b(j) / b(j - 1);
+    const double nu = -(j - 1.0) / j * b(j) / b(j - 2);
+    const double mubar = mu * w1;
+    const double gbar = -(1.0 - b(j - 1)) * mubar;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double y = mu * ycur[i] + nu * yprev[i] + (1.0 - mu - nu) * t0[i] +
+          mubar * dt * dtemp[i] + gbar * dt * l0[i];
+      yprev[i] = ycur[i];
+      ycur[i] = y;
+    }
+  }
+  finish_stages(mech);
+}
+
+/* ----------------------------------------------------------------------
+   the mechanics of the step reads T^n (and the stages used rho^n), then the
+   conduction increment of the stages is added
+------------------------------------------------------------------------- */
+
+void FixAxisph::finish_stages(bool mech)
+{
+  double *temp = temperature();
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) temp[i] = t0[i];
+  if (mech)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) update_mechanics(i, update->dt);
+  for (int i = 0; i < nlocal; i++) temp[i] += ycur[i] - t0[i];
+}
+
 /* ----------------------------------------------------------------------
    density, deviatoric stress (Jaumann rate, eq. 1), radial return to the
    yield surface (eq. 2) and mechanical heating (eq. 9) of atom i
@@ -615,16 +735,25 @@ double FixAxisph::memory_usage()
    also keeps a discrete maximum principle
 ------------------------------------------------------------------------- */
 
+int FixAxisph::subcycles() const
+{
+  if (tau2 <= 0.0) return 1;
+  return std::max(1, static_cast<int>(ceil(update->dt / tau2 * (1.0 - 1.0e-12))));
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixAxisph::check_conduction_step()
 {
-  if (!pair->heat_active()) return;
+  if (!pair->heat_active() || heat_scheme == RKL2) return;
   struct {
     double value;
     int rank;
   } in{pair->conduction_rate(), comm->me}, out{0.0, 0};
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   rate_max = out.value;
-  const double number = update->dt * rate_max;
+  const double step = update->dt / (heat_scheme == SUBCYCLE ? subcycles() : 1);
+  const double number = step * rate_max;
   if (number <= 2.0) return;
 
   tagint tag = pair->conduction_rate_atom();
@@ -668,11 +797,16 @@ void FixAxisph::update_timestep()
 
   double dt = big;
   if (tau1 > 0.0) dt = std::min(dt, tau1);
-  if (tau2 > 0.0) dt = std::min(dt, tau2);
+  // with conduction stages tau_2 does not limit the step, unless nothing else does
+  const bool tau2_limits = (heat_scheme == EXPLICIT) ||
+      (tau1 == 0.0 && dtmax == 0.0 && update->dt_default);
+  if (tau2 > 0.0 && tau2_limits) dt = std::min(dt, tau2);
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (dt == big) {
-    if (update->dt > 0.0) return;
-    error->all(FLERR, "Fix axisph: no time step limit applies; set dtmax");
+    // keep a step set with the timestep command
+    if (!update->dt_default) return;
+    error->all(FLERR, "Fix axisph: no time step limit applies (no mechanics, no conduction); "
+               "set dtmax or use the timestep command");
   }
 
   if (dt != update->dt) {
@@ -681,6 +815,8 @@ void FixAxisph::update_timestep()
     update->dt_default = 0;
     if (force->pair) force->pair->reset_dt();
     for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+    // dumps written every/time reschedule their next step with the new dt
+    output->reset_dt();
   }
 }
 
@@ -731,15 +867,17 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
    1 dt, 2 tau_1, 3 tau_2 (0 where not active), 4 kinetic, 5 internal,
    6 total energy, 7 heat content sum m C_V T, 8 conduction stability number
    dt max_i sum_j |a_ij| (unstable above 2), 9 heat put in by the artificial
-   viscosity and 10 by the contact force along interfaces since the fix was defined
+   viscosity and 10 by the contact force along interfaces since the fix was defined,
+   11 conduction stages of the last step (0 with heat explicit)
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
 {
   if (n == 0) return update->dt;
-  if (n == 7) return update->dt * rate_max;
+  if (n == 7) return update->dt / (heat_scheme == SUBCYCLE ? subcycles() : 1) * rate_max;
   if (n == 8) return heat_viscous;
   if (n == 9) return heat_sliding;
+  if (n == 10) return nstages;
   if (n == 1) return tau1;
   if (n == 2) return tau2;
   double ke, ie, heat;
@@ -755,7 +893,7 @@ double FixAxisph::compute_vector(int n)
 int FixAxisph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   double *temp = temperature();
-  if (!pair->mechanics_active()) {
+  if (!pair->mechanics_active() || comm_temp_only) {
     for (int i = 0; i < n; i++) buf[i] = temp[list[i]];
     return n;
   }
@@ -778,7 +916,7 @@ int FixAxisph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/
 void FixAxisph::unpack_forward_comm(int n, int first, double *buf)
 {
   double *temp = temperature();
-  if (!pair->mechanics_active()) {
+  if (!pair->mechanics_active() || comm_temp_only) {
     for (int i = 0; i < n; i++) temp[first + i] = buf[i];
     return;
   }

@@ -13,6 +13,8 @@ FixStyle(axisph,FixAxisph);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixAxisph : public Fix {
@@ -47,6 +49,8 @@ class FixAxisph : public Fix {
 
   bool axisymmetric() const { return axisym; }
   double spacing() const { return dx; }
+  bool super_stepping() const { return heat_scheme != EXPLICIT; }
+  bool heat_schemeping() const { return heat_scheme != 0; }
 
  private:
   class PairAxisph *pair;
@@ -62,6 +66,11 @@ class FixAxisph : public Fix {
   double **peratom;    // per-atom output: dT/dt, W~
   double rate_max;    // largest conduction rate of an atom, see check_conduction_step()
   double heat_viscous, heat_sliding;    // heat from the viscosity and the contact sliding
+  enum { EXPLICIT, SUBCYCLE, RKL2 };
+  int heat_scheme;        // conduction integration: keyword heat
+  int nstages;           // conduction stages of the last step
+  int comm_temp_only;    // 1 while a forward communication moves only the temperature
+  std::vector<double> t0, l0, yprev, ycur;    // conduction stages of owned atoms
 
   void find_state();
   void init_state();
@@ -71,8 +80,11 @@ class FixAxisph : public Fix {
   void check_state();
   void update_timestep();
   void check_conduction_step();
+  int subcycles() const;
   void fill_peratom();
   void advance_state();
+  void conduction_stages(bool mech);
+  void finish_stages(bool mech);
   void update_mechanics(int i, double dt);
   void sum_energies(double &, double &, double &) const;
 };

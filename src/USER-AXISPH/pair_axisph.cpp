@@ -337,11 +337,13 @@ void PairAxisph::compute_rates()
   if (mech_flag) compute_kinematics();
   if (!heat_flag) return;
 
-  // in a static scene the conduction weights are kept with the kernel sums
+  // in a static scene the conduction weights are kept with the kernel sums; super
+  // time steps keep them for the stages of the step
+  const int store = static_positions || fix->super_stepping();
   if (weights_step != update->ntimestep && static_positions) {
     apply_stencil();
   } else {
-    const int form = 4 * axisym + 2 * (heat_form == CONSERVATIVE) + static_positions;
+    const int form = 4 * axisym + 2 * (heat_form == CONSERVATIVE) + store;
     switch (form) {
       case 0: compute_heat<0, 0, 0>(); break;
       case 1: compute_heat<0, 0, 1>(); break;
@@ -948,17 +950,28 @@ void PairAxisph::apply_stencil()
 }
 
 /* ----------------------------------------------------------------------
+   dT/dt of owned atoms for the current temperatures (owned and ghost) with
+   the pair weights of this step: a stage of a super time step
+------------------------------------------------------------------------- */
+
+void PairAxisph::conduction_stage()
+{
+  apply_stencil();
+  finish_heat(false);
+}
+
+/* ----------------------------------------------------------------------
    complete the conduction sums: dT_i/dt = q_i / (rho_i C_V); the rate of
    atom i, sum_j |a_ij|, is scaled alike where it was evaluated
 ------------------------------------------------------------------------- */
 
-void PairAxisph::finish_heat()
+void PairAxisph::finish_heat(bool with_rate)
 {
   double **x = atom->x;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const double *rho = fix->density();
-  const bool rate = (rate_step == update->ntimestep);
+  const bool rate = with_rate && (rate_step == update->ntimestep);
 
   if (force->newton_pair) {
     communicate(qdot, true);

@@ -26,6 +26,7 @@ class PairAxisph : public Pair {
   ~PairAxisph() override;
   void compute(int, int) override;
   void compute_rates();
+  void conduction_stage();
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -107,7 +108,7 @@ class PairAxisph : public Pair {
   void compute_weights();
   template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
   void apply_stencil();
-  void finish_heat();
+  void finish_heat(bool with_rate = true);
   void update_pressure();
   void compute_kinematics();
   void compute_forces();
