@@ -6,8 +6,10 @@ import os
 import re
 import shutil
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Dict, Optional, Sequence, Union
 
 PathLike = Union[str, os.PathLike]
@@ -69,16 +71,26 @@ def run_lammps(
         if mpirun is None:
             raise FileNotFoundError("mpirun not found on PATH: pip install 'lammps[mpi]'")
         cmd += [mpirun, "-np", str(nprocs)]
-    cmd += [lmp_executable(), "-nocite", "-log", "none", "-in", str(deck)]
+    # LAMMPS reads its input while it runs: run a private copy, so that editing the
+    # deck meanwhile cannot change a run in progress
+    workdir = Path(cwd or ".").resolve()
+    source = workdir / deck
+    with tempfile.NamedTemporaryFile("w", prefix=f".{source.name}.", dir=workdir,
+                                     delete=False) as copy:
+        copy.write(source.read_text())
+    cmd += [lmp_executable(), "-nocite", "-log", "none", "-in", copy.name]
     for name, value in (variables or {}).items():
         cmd += ["-var", name, str(value)]
     cmd += list(extra_args)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     start = time.perf_counter()
-    proc = subprocess.run(
-        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-        env=env, timeout=timeout, stdin=subprocess.DEVNULL,
-    )
+    try:
+        proc = subprocess.run(
+            cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            env=env, timeout=timeout, stdin=subprocess.DEVNULL,
+        )
+    finally:
+        os.unlink(copy.name)
     wall = time.perf_counter() - start
     loops = [float(m) for m in re.findall(r"Loop time of ([0-9.eE+-]+) on", proc.stdout)]
     return RunResult(proc.returncode, proc.stdout, wall, sum(loops))

@@ -33,6 +33,7 @@ static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
 static constexpr double DEFAULT_RHO_LO = 0.5;
 static constexpr double DEFAULT_RHO_HI = 2.0;
+static constexpr double DEFAULT_CONTACT_MIN = 0.2;
 
 // per-atom custom properties of the state, in the order of the idx_* members
 // values per atom of the forward communication with mechanics (rho, T, S, v)
@@ -66,6 +67,8 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   temp_init = DEFAULT_TEMP;
 
   heat_scheme = EXPLICIT;
+  contact_min = DEFAULT_CONTACT_MIN;
+  closest = 0.0;
   rho_lo = DEFAULT_RHO_LO;
   rho_hi = DEFAULT_RHO_HI;
   motionbit = groupbit;
@@ -102,6 +105,11 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
         motionbit = group->bitmask[igroup_motion];
       }
       iarg += 2;
+    } else if (key == "contactmin") {
+      contact_min = value(1);
+      if (contact_min < 0.0 || contact_min >= 1.0)
+        error->all(FLERR, "Fix axisph: contactmin must be in [0,1), got {}", contact_min);
+      iarg += 2;
     } else if (key == "heat") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix axisph heat", error);
       if (strcmp(arg[iarg + 1], "explicit") == 0)
@@ -133,7 +141,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   vector_flag = 1;
-  size_vector = 11;
+  size_vector = 12;
   global_freq = 1;
   extvector = 0;
   comm_forward = NFORWARD;
@@ -164,7 +172,7 @@ FixAxisph::~FixAxisph()
 
 int FixAxisph::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ----------------------------------------------------------------------
@@ -413,6 +421,7 @@ void FixAxisph::setup_pre_force(int)
 
 void FixAxisph::setup(int)
 {
+  if (pair->mechanics_active()) check_contact();
   update_timestep();
   check_conduction_step();
   fill_peratom();
@@ -663,9 +672,71 @@ void FixAxisph::initial_integrate(int)
 
 /* ---------------------------------------------------------------------- */
 
+void FixAxisph::post_integrate()
+{
+  if (pair->mechanics_active()) check_box();
+}
+
+/* ----------------------------------------------------------------------
+   an atom about to leave a non-periodic box would be lost without a trace
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_box()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  tagint *tag = atom->tag;
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 2; d++) {
+      if (domain->periodicity[d]) continue;
+      if (x[i][d] < lo[d] || x[i][d] >= hi[d])
+        error->one(FLERR,
+                   "Fix axisph: atom {} left the box at step {} (t = {:.6g}): r = {:.6g}, "
+                   "z = {:.6g}, v = ({:.6g}, {:.6g}); enlarge the box or check the run",
+                   tag[i], update->ntimestep, current_time(), x[i][0], x[i][1], v[i][0], v[i][1]);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   the closest atoms of different bodies; closer than contactmin spacings
+   the bodies pass through each other
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_contact()
+{
+  struct {
+    double value;
+    int rank;
+  } in{sqrt(pair->closest_contact_sq()), comm->me}, out{0.0, 0};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  const double support = 2.0 * pair->smoothing_length();
+  closest = std::min(out.value, support) / dx;
+  if (closest >= contact_min) return;
+  tagint pair_tags[2] = {pair->closest_contact_pair()[0], pair->closest_contact_pair()[1]};
+  MPI_Bcast(pair_tags, 2, MPI_LMP_TAGINT, out.rank, world);
+  error->all(FLERR,
+             "Fix axisph: atoms {} and {} of different bodies are {:.3g} spacings apart at step "
+             "{} (t = {:.6g}), below contactmin = {}: the bodies pass through each other "
+             "(lower kappa1, now {}, or raise the resolution)",
+             pair_tags[0], pair_tags[1], closest, update->ntimestep, current_time(), contact_min,
+             kappa1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixAxisph::current_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixAxisph::end_of_step()
 {
   check_state();
+  if (pair->mechanics_active()) check_contact();
   // a heat-only scene keeps its step: density and conductivity do not change
   if (pair->mechanics_active()) update_timestep();
   if (pair->conduction_rate_step() == update->ntimestep) check_conduction_step();
@@ -868,7 +939,8 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
    6 total energy, 7 heat content sum m C_V T, 8 conduction stability number
    dt max_i sum_j |a_ij| (unstable above 2), 9 heat put in by the artificial
    viscosity and 10 by the contact force along interfaces since the fix was defined,
-   11 conduction stages of the last step (0 with heat explicit)
+   11 conduction stages of the last step (0 with heat explicit), 12 closest
+   distance of atoms of different bodies in spacings (at most the kernel support)
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
@@ -878,6 +950,7 @@ double FixAxisph::compute_vector(int n)
   if (n == 8) return heat_viscous;
   if (n == 9) return heat_sliding;
   if (n == 10) return nstages;
+  if (n == 11) return closest;
   if (n == 1) return tau1;
   if (n == 2) return tau2;
   double ke, ie, heat;

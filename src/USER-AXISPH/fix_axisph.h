@@ -27,6 +27,7 @@ class FixAxisph : public Fix {
   void setup_pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void post_integrate() override;
   void pre_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
@@ -69,6 +70,8 @@ class FixAxisph : public Fix {
   enum { EXPLICIT, SUBCYCLE, RKL2 };
   int heat_scheme;        // conduction integration: keyword heat
   int nstages;           // conduction stages of the last step
+  double contact_min;    // smallest allowed distance of different bodies, in spacings
+  double closest;        // closest distance of different bodies of the last step, in spacings
   int comm_temp_only;    // 1 while a forward communication moves only the temperature
   std::vector<double> t0, l0, yprev, ycur;    // conduction stages of owned atoms
 
@@ -78,6 +81,9 @@ class FixAxisph : public Fix {
   void check_integrators();
   void check_positions();
   void check_state();
+  void check_box();
+  void check_contact();
+  double current_time() const;
   void update_timestep();
   void check_conduction_step();
   int subcycles() const;

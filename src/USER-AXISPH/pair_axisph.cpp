@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace Axisph;
@@ -33,13 +34,14 @@ static constexpr double DEFAULT_AV_ALPHA = 1.0;
 static constexpr double DEFAULT_AV_BETA = 2.0;
 static constexpr double DEFAULT_AV_EPS = 0.01;
 static constexpr int NSUM = 9;    // columns of msum
+static constexpr double DEFAULT_ART_N = 4.0;
 
 /* ---------------------------------------------------------------------- */
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
     vol(nullptr), wsum(nullptr), wbody(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), comm_array(nullptr), comm_stride(1)
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -59,12 +61,17 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   av_alpha = DEFAULT_AV_ALPHA;
   av_beta = DEFAULT_AV_BETA;
   av_eps = DEFAULT_AV_EPS;
+  art_eps = 0.0;
+  art_n = DEFAULT_ART_N;
+  art_wref = 1.0;
   axisym = 1;
   static_positions = 0;
   weights_step = -1;
   rate_step = -1;
   rate_max = 0.0;
   rate_tag = 0;
+  closest_sq = std::numeric_limits<double>::max();
+  closest_pair[0] = closest_pair[1] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -98,6 +105,7 @@ void PairAxisph::destroy_work_arrays()
   memory->destroy(avheat);
   memory->destroy(slideheat);
   memory->destroy(lmat);
+  memory->destroy(rart);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,6 +178,13 @@ void PairAxisph::settings(int narg, char **arg)
                    "Pair style axisph: viscosity needs alpha, beta >= 0 and eps > 0, got {} {} {}",
                    av_alpha, av_beta, av_eps);
       iarg += 4;
+    } else if (key == "artstress") {
+      art_eps = value(1);
+      art_n = value(2);
+      if (art_eps < 0.0 || art_n <= 0.0)
+        error->all(FLERR, "Pair style axisph: artstress needs eps >= 0 and n > 0, got {} {}",
+                   art_eps, art_n);
+      iarg += 3;
     } else if (key == "interface") {
       default_rule = parse_interface_rule(lmp, word(1));
       iarg += 2;
@@ -247,6 +262,7 @@ void PairAxisph::init_style()
   axisym = fix->axisymmetric() ? 1 : 0;
   kernel.set(hfac * fix->spacing());
   gscale = eta_correct ? 1.0 / kernel.conduction_moment(eta) : 1.0;
+  art_wref = kernel.value(fix->spacing());
 
   heat_flag = 0;
   int neos = 0;
@@ -313,6 +329,7 @@ void PairAxisph::grow_work_arrays()
     memory->create(avheat, nmax, "pair:avheat");
     memory->create(slideheat, nmax, "pair:slideheat");
     memory->create(lmat, nmax, 3, "pair:lmat");
+    memory->create(rart, nmax, 3, "pair:rart");
   }
   weights_step = -1;
 }
@@ -404,6 +421,35 @@ void PairAxisph::update_pressure()
     press[i] = m.pressure(rho[i], temp[i]);
     csound[i] = m.sound_speed(rho[i]);
     for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
+  }
+  if (art_eps > 0.0) artificial_stress();
+}
+
+/* ----------------------------------------------------------------------
+   artificial stress of owned and ghost atoms (Monaghan 2000, Gray, Monaghan
+   and Swift 2001): R = -eps sig_k n_k n_k summed over the tensile principal
+   stresses sig_k > 0 of the (z, r) plane, stored as (zz, rr, zr)
+------------------------------------------------------------------------- */
+
+void PairAxisph::artificial_stress()
+{
+  const double *szz = fix->stress_zz();
+  const double *srr = fix->stress_rr();
+  const double *szr = fix->stress_zr();
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    const double a = szz[i] - press[i], b = srr[i] - press[i], c = szr[i];
+    const double mean = 0.5 * (a + b), half = 0.5 * (a - b);
+    const double rad = sqrt(half * half + c * c);
+    const double r1 = -art_eps * std::max(mean + rad, 0.0);
+    const double r2 = -art_eps * std::max(mean - rad, 0.0);
+    // principal direction of sig_1 at angle phi from z: cos 2 phi = half / rad
+    const double cos2 = (rad > 0.0) ? half / rad : 1.0;
+    const double sin2 = (rad > 0.0) ? c / rad : 0.0;
+    const double sum = 0.5 * (r1 + r2), diff = 0.5 * (r1 - r2);
+    rart[i][0] = sum + diff * cos2;
+    rart[i][1] = sum - diff * cos2;
+    rart[i][2] = diff * sin2;
   }
 }
 
@@ -544,6 +590,18 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       fr = sa.r * ar + sb.r * br + pi * mgr;
       fz = sa.r * az + sb.r * bz + pi * mgz;
       heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
+      if (art_eps > 0.0 && !is_contact) {
+        // repulsion of tensile pairs, f^n (R_a + R_b); its work is heat, like the viscosity's
+        const double fn = pow(w / art_wref, art_n);
+        const double rb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
+        double cr, cz, dr2, dz2;
+        stress_dot(rart[a], gar, gaz, cr, cz);
+        stress_dot(rb, gbr, gbz, dr2, dz2);
+        const double tr = fn * (sa.r * cr + sb.r * dr2), tz = fn * (sa.r * cz + sb.r * dz2);
+        fr += tr;
+        fz += tz;
+        heat += 0.5 * (dvr * tr + dvz * tz);
+      }
       if (is_contact && dr * fr + dz * fz <= 0.0) return;
     }
 
@@ -592,6 +650,12 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     }
   };
 
+  if (FORCES) {
+    closest_sq = std::numeric_limits<double>::max();
+    closest_pair[0] = closest_pair[1] = 0;
+  }
+  const tagint *tag = atom->tag;
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -607,8 +671,14 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       const int j = jlist[jj] & NEIGHMASK;
       const double xj = x[j][0];
       const double dr = xi - xj, dz = yi - x[j][1];
-      if (dr * dr + dz * dz >= cutsq_k) continue;
+      const double rsq = dr * dr + dz * dz;
+      if (rsq >= cutsq_k) continue;
       const int is_contact = contact[itype][type[j]];
+      if (FORCES && is_contact && rsq < closest_sq) {
+        closest_sq = rsq;
+        closest_pair[0] = tag[i];
+        closest_pair[1] = tag[j];
+      }
       const double dvz = v[j][1] - vzi;
       interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true);
 
@@ -1044,6 +1114,6 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairAxisph::memory_usage()
 {
-  const double per_atom = 6.0 + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 : 0.0);
+  const double per_atom = 6.0 + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 : 0.0);
   return (per_atom * nmax + (double) stencil.size()) * sizeof(double);
 }

@@ -54,6 +54,11 @@ class PairAxisph : public Pair {
   // and its tag, as of the last step the kernel sums were evaluated
   double conduction_rate() const { return rate_max; }
   tagint conduction_rate_atom() const { return rate_tag; }
+
+  // closest owned contact pair of different bodies in the last force pass: its
+  // squared distance (max double if none) and the two atom tags
+  double closest_contact_sq() const { return closest_sq; }
+  const tagint *closest_contact_pair() const { return closest_pair; }
   bigint conduction_rate_step() const { return rate_step; }
 
   // forms of the conduction sum (eq. 10) and of the momentum sum (eq. 9)
@@ -76,12 +81,16 @@ class PairAxisph : public Pair {
   int heat_flag;    // 1 if any material conducts heat
   int mech_flag;    // 1 if the materials have an equation of state: stresses and motion
   double av_alpha, av_beta, av_eps;    // artificial viscosity of eq. 10
+  double art_eps, art_n;    // artificial stress factor and exponent (0: none)
+  double art_wref;          // kernel value at one spacing, the scale of f = w / w(dx)
   int axisym;
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
   bigint weights_step;     // step at which the kernel sums were last computed
   bigint rate_step;        // step at which rate_max was last computed
   double rate_max;
   tagint rate_tag;
+  double closest_sq;
+  tagint closest_pair[2];
 
   int nmax;
   double *vol;      // particle area S = m / (rho r) in the (r, z) plane
@@ -97,6 +106,7 @@ class PairAxisph : public Pair {
   double *avheat;   // viscous heating of owned atoms
   double *slideheat;    // heating of owned atoms by the contact force along the interface
   double **lmat;    // kernel gradient correction L = M^-1 (rr, zz, rz) of owned and ghost atoms
+  double **rart;    // artificial stress (zz, rr, zr) of owned and ghost atoms
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
   double *comm_array;    // array moved by the next forward or reverse communication
   int comm_stride;       // its values per atom
@@ -110,6 +120,7 @@ class PairAxisph : public Pair {
   void apply_stencil();
   void finish_heat(bool with_rate = true);
   void update_pressure();
+  void artificial_stress();
   void compute_kinematics();
   void compute_forces();
   template <int AXISYM, int CONSERVE, int FORCES> void mechanics_pairs();

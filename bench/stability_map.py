@@ -1,0 +1,175 @@
+"""Stability map of the cold-spray scene: time-step factors, velocity, size, materials.
+
+Runs examples/stability-map/in.map one parameter at a time around the paper's
+scene (Al on Ti, 550 m/s, 20 um, level 2, kappa1 = 0.3, kappa2 = 0.1) and
+records for each run: whether it reached the end (40 ns after contact, scaled
+with the diameter), the first sign of trouble, the energy error, the hottest
+particle, the closest approach of the two bodies, and the run time.
+
+Writes docs/data/stability_map.json and docs/figures/stability_map.png;
+bench/stability_report.py puts them into docs/stability.md.
+
+    python bench/stability_map.py [--level 2] [--jobs 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shutil
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from axisph.runner import run_lammps  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+DECK = ROOT / "examples" / "stability-map" / "in.map"
+DATA = ROOT / "docs" / "data" / "stability_map.json"
+FIGURE = ROOT / "docs" / "figures" / "stability_map.png"
+
+BASE = dict(pair="AlTi", v=550.0, diameter=20e-6, kappa1=0.3, kappa2=0.1)
+SWEEPS = {
+    "kappa1": [0.2, 0.3, 0.4, 0.5, 0.6],
+    "kappa2": [0.05, 0.1, 0.2, 0.3, 0.4],
+    "v": [300.0, 550.0, 800.0, 1000.0, 1500.0],
+    "diameter": [5e-6, 20e-6, 50e-6],
+    "pair": ["AlTi", "CuAl", "AlSteel", "WTi"],
+}
+# melting temperature of the particle material (Johnson-Cook T_m)
+MELT = {"AlTi": 903.0, "CuAl": 1356.0, "AlSteel": 903.0, "WTi": 1723.0}
+ROW = re.compile(r"^\s*(\d+)" + r"\s+(\S+)" * 8 + r"\s*$")
+
+
+def configurations():
+    seen, out = set(), []
+    for key, values in SWEEPS.items():
+        for value in values:
+            cfg = dict(BASE, **{key: value})
+            ident = tuple(sorted(cfg.items()))
+            if ident not in seen:
+                seen.add(ident)
+                out.append(cfg)
+    return out
+
+
+def analyse(cfg, output: str, wall: float):
+    rows = []
+    for line in output.splitlines():
+        m = ROW.match(line)
+        if m:
+            try:
+                rows.append([float(g) for g in m.groups()])
+            except ValueError:
+                pass
+    data = np.array(rows) if rows else np.zeros((0, 9))
+    # keep the rows after the clock reset at the first contact
+    back = np.where(np.diff(data[:, 1]) < 0.0)[0] if len(data) else []
+    if len(back):
+        data = data[back[-1] + 1:]
+    error = next((line.strip() for line in output.splitlines() if "ERROR" in line), None)
+    out = dict(cfg, wall=wall, error=error, rows=len(data))
+    if len(data) == 0:
+        out.update(status="failed before contact", trouble=error or "no output")
+        return out
+    t, ke, total, tmax, closest = data[:, 1], data[:, 3], data[:, 5], data[:, 6], data[:, 8]
+    ke0 = ke[0]
+    energy = (total - total[0]) / ke0
+    out.update(t_end_ns=float(t[-1] * 1e9), energy_error=float(energy[-1]),
+               energy_error_max=float(np.max(np.abs(energy))), tmax_K=float(np.max(tmax)),
+               tmax_over_tm=float(np.max(tmax) / MELT[cfg["pair"]]),
+               closest_min=float(np.min(closest)))
+    signs = []
+    over = np.where(np.abs(energy) > 0.01)[0]
+    if len(over):
+        signs.append((t[over[0]], "energy error > 1 %"))
+    melt = np.where(tmax > MELT[cfg["pair"]])[0]
+    if len(melt):
+        signs.append((t[melt[0]], "particle T above its T_m"))
+    near = np.where(closest < 0.5)[0]
+    if len(near):
+        signs.append((t[near[0]], "bodies closer than 0.5 spacing"))
+    signs.sort()
+    trouble = [f"{what} at {when * 1e9:.1f} ns" for when, what in signs]
+    if error:
+        trouble.append(error.replace("ERROR: ", "")[:160])
+    out.update(status="stopped" if error else "completed",
+               trouble="; ".join(trouble) if trouble else "none")
+    return out
+
+
+def run_one(cfg, level: int, work: Path, deck: Path):
+    tag = "-".join(f"{k}_{v:g}" if isinstance(v, float) else f"{k}_{v}" for k, v in cfg.items())
+    run_dir = work / tag
+    run_dir.mkdir()
+    scale = cfg["diameter"] / 20e-6
+    variables = dict(cfg, level=level, tend=40e-9 * scale, tdump=40e-9 * scale, dump="map.dump")
+    start = time.perf_counter()
+    res = run_lammps(deck, variables, nprocs=1, cwd=run_dir)
+    wall = time.perf_counter() - start
+    out = analyse(cfg, res.output, wall)
+    print(f"{tag}: {out['status']}, {wall:.0f} s, trouble: {out['trouble']}", flush=True)
+    return out
+
+
+def label_of(key, value):
+    if key == "diameter":
+        return f"{value * 1e6:g} um"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def plot(result) -> None:
+    runs = result["runs"]
+    fig, axes = plt.subplots(1, len(SWEEPS), figsize=(17, 3.8))
+    for ax, (key, values) in zip(axes, SWEEPS.items()):
+        xs, energies, colours, labels = [], [], [], []
+        for k, value in enumerate(values):
+            run = next(r for r in runs if all(r[c] == v for c, v in dict(BASE, **{key: value}).items()))
+            xs.append(k)
+            energies.append(abs(run.get("energy_error", np.nan)) * 100)
+            colours.append("tab:green" if run["status"] == "completed" and run["trouble"] == "none"
+                           else "tab:orange" if run["status"] == "completed" else "tab:red")
+            labels.append(label_of(key, value))
+        ax.bar(xs, [e if np.isfinite(e) else 0.0 for e in energies], color=colours)
+        ax.axhline(1.0, color="gray", ls="--", lw=0.8)
+        ax.set_xticks(xs)
+        ax.set_xticklabels(labels, fontsize=8)
+        ax.set_title(key, fontsize=9)
+        ax.set_ylabel("|energy error| (% of KE0)")
+    fig.suptitle("stability map (green: clean, orange: completed with a warning sign, "
+                 "red: stopped)", fontsize=9)
+    fig.tight_layout()
+    FIGURE.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(FIGURE, dpi=120)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--level", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2, help="single-rank runs at a time")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        # run a copy: LAMMPS reads a deck while it runs
+        deck = Path(shutil.copy(DECK, Path(tmp) / DECK.name))
+        with ThreadPoolExecutor(args.jobs) as pool:
+            runs = list(pool.map(lambda c: run_one(c, args.level, Path(tmp), deck),
+                                 configurations()))
+    result = dict(command=f"python bench/stability_map.py --level {args.level} --jobs {args.jobs}",
+                  level=args.level, base=BASE, runs=runs)
+    DATA.parent.mkdir(parents=True, exist_ok=True)
+    DATA.write_text(json.dumps(result, indent=1))
+    plot(result)
+    print(f"wrote {DATA} and {FIGURE}")
+
+
+if __name__ == "__main__":
+    main()
