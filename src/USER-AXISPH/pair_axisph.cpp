@@ -35,6 +35,8 @@ static constexpr double DEFAULT_AV_BETA = 2.0;
 static constexpr double DEFAULT_AV_EPS = 0.01;
 static constexpr int NSUM = 9;    // columns of msum
 static constexpr double DEFAULT_ART_N = 4.0;
+// cached per listed pair: w, (dw/dr)/r of the pair and of the mirror image
+static constexpr int NGEOM = 4;
 
 /* ---------------------------------------------------------------------- */
 
@@ -568,9 +570,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   // the interaction of a with b (or b's image), to both if both; a contact pair that
   // does not push the bodies apart does not interact (eq. 15)
   auto interact = [&](int a, int b, int image, double dr, double dz, double dvr, double dvz,
-                      int is_contact, bool both) {
-    double w, fdr;
-    kernel.eval(sqrt(dr * dr + dz * dz), w, fdr);
+                      int is_contact, bool both, double w, double fdr) {
     const double wr = fdr * dr, wz = fdr * dz;
     double gar, gaz, gbr, gbz;
     corrected(a, 0, wr, wz, gar, gaz);
@@ -655,6 +655,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     closest_pair[0] = closest_pair[1] = 0;
   }
   const tagint *tag = atom->tag;
+  const double *geom = geometry.data();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -663,11 +664,15 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     const double vri = v[i][0], vzi = v[i][1];
 
     // the particle's own mirror image
-    if (AXISYM && 2.0 * xi < cut) interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false);
+    if (AXISYM && 2.0 * xi < cut) {
+      double ws, fdrs;
+      kernel.eval(2.0 * xi, ws, fdrs);
+      interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false, ws, fdrs);
+    }
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
       const int j = jlist[jj] & NEIGHMASK;
       const double xj = x[j][0];
       const double dr = xi - xj, dz = yi - x[j][1];
@@ -680,15 +685,16 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
         closest_pair[1] = tag[j];
       }
       const double dvz = v[j][1] - vzi;
-      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true);
+      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true, geom[0], geom[1]);
 
       // mirror images: of j seen by i and of i seen by j, with v_r reversed
       if (AXISYM) {
         const double sx = xi + xj;
         if (sx * sx + dz * dz < cutsq_k) {
           const double mvr = -v[j][0] - vri;
-          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false);
-          if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false);
+          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false, geom[2], geom[3]);
+          if (newton_pair || j < nlocal)
+            interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false, geom[2], geom[3]);
         }
       }
     }
@@ -773,8 +779,8 @@ void PairAxisph::compute_weights()
   }
 
   // moment matrix M_a = sum_b S_b (-dw/dr / r) (r_a - r_b) (x) (r_a - r_b) of the own body
-  auto moment = [&](int a, double sb, double dr, double dz) {
-    const double c = -sb * kernel.dwdr_over_r(sqrt(dr * dr + dz * dz));
+  auto moment = [&](int a, double sb, double fdr, double dr, double dz) {
+    const double c = -sb * fdr;
     lmat[a][0] += c * dr * dr;
     lmat[a][1] += c * dz * dz;
     lmat[a][2] += c * dr * dz;
@@ -786,40 +792,56 @@ void PairAxisph::compute_weights()
   int **firstneigh = list->firstneigh;
   const double w0 = kernel.value(0.0);
 
+  // the kernel of every listed pair and of its mirror image, for the passes of this step
+  bigint npairs = 0;
+  for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
+  geometry.resize(NGEOM * npairs);
+  double *geom = geometry.data();
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *contact_i = contact[type[i]];
     const double xi = x[i][0], yi = x[i][1];
     double wi = w0 * vol[i];
     if (axisym && 2.0 * xi < cut) {
-      wi += kernel.value(2.0 * xi) * vol[i];
-      if (moments) moment(i, vol[i], 2.0 * xi, 0.0);
+      double ws, fdrs;
+      kernel.eval(2.0 * xi, ws, fdrs);
+      wi += ws * vol[i];
+      if (moments) moment(i, vol[i], fdrs, 2.0 * xi, 0.0);
     }
     double wbi = wi;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
+      geom[0] = geom[1] = geom[2] = geom[3] = 0.0;
       if (rsq >= cutsq_k) continue;
       const bool jown = newton_pair || j < nlocal;
       const bool same = !contact_i[type[j]];
-      double w = kernel.value(sqrt(rsq));
+      double w, fdr;
+      kernel.eval(sqrt(rsq), w, fdr);
+      geom[0] = w;
+      geom[1] = fdr;
       if (moments && same) {
-        moment(i, vol[j], delx, dely);
-        if (jown) moment(j, vol[i], delx, dely);
+        moment(i, vol[j], fdr, delx, dely);
+        if (jown) moment(j, vol[i], fdr, delx, dely);
       }
       if (axisym) {
         const double sx = xi + x[j][0];
         const double rsqm = sx * sx + dely * dely;
         if (rsqm < cutsq_k) {
-          w += kernel.value(sqrt(rsqm));
+          double wm, fdrm;
+          kernel.eval(sqrt(rsqm), wm, fdrm);
+          geom[2] = wm;
+          geom[3] = fdrm;
+          w += wm;
           if (moments && same) {
-            moment(i, vol[j], sx, dely);
-            if (jown) moment(j, vol[i], sx, -dely);
+            moment(i, vol[j], fdrm, sx, dely);
+            if (jown) moment(j, vol[i], fdrm, sx, -dely);
           }
         }
       }
@@ -898,6 +920,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
     stencil.assign(2 * npairs, 0.0);
   }
   double *weight = stencil.data();
+  const double *geom = geometry.data();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -910,7 +933,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
       const int j = jlist[jj] & NEIGHMASK;
       const double xj = x[j][0];
       const double delx = xi - xj;
@@ -923,8 +946,8 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
       const int jtype = type[j];
 
       // weights of the direct pair and, next to the axis, of the partner's mirror image
-      const double r = sqrt(rsq);
-      const double fdr = kernel.dwdr_over_r(r);
+      // (kernel derivatives from compute_weights of this step)
+      const double fdr = geom[1];
       const double g = gs * fdr * rsq / (rsq + etah2);
       double gi = g, gj = g;
       if (!CONSERVE && AXISYM) {
@@ -939,7 +962,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
         const double sx = xi + xj;
         const double rsqm = sx * sx + dely * dely;
         if (rsqm < cutsq_k) {
-          const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
+          const double fdrm = geom[3];
           const double gm = gs * fdrm * rsqm / (rsqm + etah2);
           if (CONSERVE) {
             // radius at the midpoint of the segment to the mirror image
@@ -961,6 +984,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
       double li = lam_i[jtype], lj = li;
       if (linear_i[jtype]) {
         const double lami = mat[itype].conduction.lambda, lamj = mat[jtype].conduction.lambda;
+        const double r = sqrt(rsq);
         li = interface_conductivity(InterfaceRule::LINEAR, lami, lamj, r, cut);
         lj = interface_conductivity(InterfaceRule::LINEAR, lamj, lami, r, cut);
       }
@@ -1115,5 +1139,6 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 double PairAxisph::memory_usage()
 {
   const double per_atom = 6.0 + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 : 0.0);
-  return (per_atom * nmax + (double) stencil.size()) * sizeof(double);
+  return (per_atom * nmax + (double) stencil.capacity() + (double) geometry.capacity()) *
+      sizeof(double);
 }

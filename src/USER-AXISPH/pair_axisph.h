@@ -108,6 +108,7 @@ class PairAxisph : public Pair {
   double **lmat;    // kernel gradient correction L = M^-1 (rr, zz, rz) of owned and ghost atoms
   double **rart;    // artificial stress (zz, rr, zr) of owned and ghost atoms
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
+  std::vector<double> geometry;   // kernel of each listed pair and its mirror, see compute_weights
   double *comm_array;    // array moved by the next forward or reverse communication
   int comm_stride;       // its values per atom
 
