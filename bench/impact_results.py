@@ -2,7 +2,7 @@
 bench/impact_ladder.py (key_numbers.json in examples/cold-spray-al-ti/output/).
 Copies the finest level's figures into docs/figures/ and writes docs/results-impact.md.
 
-    python bench/impact_results.py [--level 5] [--nocond-level 3]
+    python bench/impact_results.py [--levels 6 7] [--nocond-levels 3 6]
 """
 
 from __future__ import annotations
@@ -41,58 +41,58 @@ def load(tag: str):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--level", type=int, default=5)
-    parser.add_argument("--nocond-level", type=int, default=3)
+    parser.add_argument("--levels", type=int, nargs="+", default=[6, 7])
+    parser.add_argument("--nocond-levels", type=int, nargs="*", default=[3, 6])
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "results-impact.md")
     args = parser.parse_args()
-    fine = load(f"M2-level{args.level}")
+    cols = [(f"level {lv}", load(f"M2-level{lv}")) for lv in args.levels]
+    cols += [(f"level {lv} no conduction", load(f"M2-level{lv}-nocond"))
+             for lv in args.nocond_levels]
+    cols = [(name, d) for name, d in cols if d is not None]
+    finest = max(lv for lv in args.levels if load(f"M2-level{lv}") is not None)
+    fine = load(f"M2-level{finest}")
     coarse = load("M2-level3")
-    nocond = load(f"M2-level{args.nocond_level}-nocond")
-    cond_same = load(f"M2-level{args.nocond_level}")
-    if fine is None:
-        raise SystemExit(f"run bench/impact_ladder.py first (no M2-level{args.level})")
 
     figs = args.doc.parent / "figures"
     figs.mkdir(parents=True, exist_ok=True)
     for name in ("fig6_profiles", "fig7_stress", "fig8_temperature", "fig9_plastic"):
-        shutil.copy(OUT / f"M2-level{args.level}" / f"{name}.png", figs / f"impact_{name}.png")
-
-    def cell(d, key):
-        return f"{d[key]:.4g}" if d is not None else "not run"
+        shutil.copy(OUT / f"M2-level{finest}" / f"{name}.png", figs / f"impact_{name}.png")
 
     lines = [
         "# The cold-spray impact (case M2) next to the paper",
         "",
-        f"Ours: `python examples/cold-spray-al-ti/run.py --level L` (2 ranks), the runs of "
-        f"`python bench/impact_ladder.py`; this page by `python bench/impact_results.py --level "
-        f"{args.level} --nocond-level {args.nocond_level}`. The paper shows its figures at level 8 "
-        f"and calls level 7 converged; levels above {args.level} did not fit in this session's "
-        f"time (see the ladder page for the trend with resolution). Definitions: "
-        f"`python/axisph/impact.py`.",
+        "Ours: `python examples/cold-spray-al-ti/run.py --level L [--conduction no]` (2 ranks), "
+        "the runs of `python bench/impact_ladder.py`; this page by `python bench/impact_results.py "
+        f"--levels {' '.join(map(str, args.levels))} --nocond-levels "
+        f"{' '.join(map(str, args.nocond_levels))}`. The paper shows its figures at level 8 and "
+        "calls level 7 converged; level 8 (an estimated "
+        "3 hours here, see the performance page) was not run. Definitions: "
+        "`python/axisph/impact.py`.",
         "",
-        f"| quantity | paper | level {args.level} | level 3 | level {args.nocond_level} no "
-        f"conduction | level {args.nocond_level} with |",
-        "|---|---|---|---|---|---|",
+        "| quantity | paper | " + " | ".join(name for name, _ in cols) + " |",
+        "|---|---|" + "---|" * len(cols),
     ]
     for key, label, paper in ROWS:
-        lines.append(f"| {label} | {paper} | {cell(fine, key)} | {cell(coarse, key)} | "
-                     f"{cell(nocond, key)} | {cell(cond_same, key)} |")
+        lines.append(f"| {label} | {paper} | " + " | ".join(f"{d[key]:.4g}" for _, d in cols)
+                     + " |")
+    lines += ["", "| run | particles | wall time (s) | ranks |", "|---|---|---|---|"]
+    lines += [f"| {name} | {d['n']} | {d['wall']:.0f} | {d['nprocs']} |" for name, d in cols]
     lines += [
-        "",
-        f"Particles at level {args.level}: {fine['n']}; wall time {fine['wall']:.0f} s on "
-        f"{fine['nprocs']} ranks.",
         "",
         "## Where we differ from the paper, and the likely causes",
         "",
-        "- **Resolution.** The runs here stop at level %d; the paper converges at level 7 and "
-        "shows level 8. The ladder page shows the trends: the temperature at r* falls by about "
-        "25 C a level and the particle keeps flattening, so the level-%d numbers are not "
-        "converged values." % (args.level, args.level),
+        "- **Resolution.** The ladder page shows the trends: the temperature at r* falls by "
+        "about 20-25 C a level up to level 6 and the particle keeps flattening, so even the "
+        "finest numbers here are not fully converged; the paper's level 8 was not run.",
         "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
-        "the main reason why our temperatures exceed the paper's at equal resolution."
-        % (100 * fine["viscous_heat_of_KE0"], args.level,
+        "the main reason why our temperatures exceed the paper's at equal resolution. It also "
+        "acts between the approaching bodies as soon as their kernels overlap (as the model "
+        "has it, MODEL.md section 4): the first particle layers of both bodies heat by several "
+        "hundred kelvin before geometric contact (the stability map's hottest-particle column "
+        "shows this at every setting)."
+        % (100 * fine["viscous_heat_of_KE0"], finest,
            100 * (coarse or fine)["viscous_heat_of_KE0"]),
         "- **Interface heating without conduction.** Without conduction the first particle "
         "layers at the interface heat far above the paper's ~600 C (the heat of the viscosity "
@@ -104,14 +104,15 @@ def main() -> None:
         "- **Localisation.** The plastic strain in the interface layer is about 3-4 times that "
         "of the rest and grows with resolution, but stays below the paper's ~10: the shear "
         "band is a few spacings wide at these levels. The von Mises stress there is lowered by "
-        "thermal softening, as in the paper.",
+        "thermal softening, as in the paper. In that layer a fraction of a percent of the Al "
+        "particles pair up (tensile instability, docs/stability.md), growing with resolution.",
         "- **Interface stress.** sig_zz at the interface oscillates in time and space (the paper "
         "reports the oscillations too), so the value at 10 ns (mean of the particles within "
         "1.5 spacings of the interface on the axis) scatters between levels.",
         "- Energy (kinetic + internal) is conserved within 1 % of the impact energy and no Al "
         "particle ends below the plate surface at any level.",
         "",
-        "## Figures (level %d)" % args.level,
+        "## Figures (level %d)" % finest,
         "",
         "![u(z) on the axis and T(z) at r*](figures/impact_fig6_profiles.png)",
         "![sig_zz](figures/impact_fig7_stress.png)",

@@ -1,0 +1,350 @@
+"""Throughput, scaling, memory and cost growth of axisph against LAMMPS's SPH styles.
+
+One command measures, back to back in one session:
+
+* a square lattice (n x n, spacing 0.4 um, Al, support radius 4 spacings,
+  the same neighbour count for every style) with a small acoustic
+  perturbation: axisph heat-only, mechanics-only (Johnson-Cook, lambda = 0)
+  and full (with conduction); LAMMPS's smd/ulsph (MACHDYN, linear-plastic)
+  and sph/heatconduction; on 1 and 2 MPI ranks;
+* the cold-spray impact (in.impact, full physics with contact) at one level
+  for a short time on 1 and 2 ranks (strong scaling);
+* the paper's finest level 8 for a few steps after contact: time per step,
+  the resulting estimate of the 40 ns run, LAMMPS's memory per rank and the
+  peak resident memory;
+* cost growth over the ladder from the runs of bench/impact_ladder.py.
+
+Writes docs/performance.md and docs/figures/perf_*.png.
+
+    python bench/performance.py [--n 200] [--steps 100] [--level 5] [--repeat 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from axisph.runner import lmp_executable, run_lammps  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+IMPACT = ROOT / "examples" / "cold-spray-al-ti" / "in.impact"
+LADDER = ROOT / "examples" / "cold-spray-al-ti" / "output"
+DOC = ROOT / "docs" / "performance.md"
+FIGURES = ROOT / "docs" / "figures"
+
+LATTICE = """
+units si
+dimension 2
+lattice sq 0.4e-6 origin 0.5 0.5 0.0
+region box block 0 {n} 0 {n} -0.5 0.5
+"""
+PERTURB = """
+variable vz atom 1.0*sin(2*PI*y/20e-6)
+velocity all set 0 v_vz 0 units box
+"""
+AXISPH_HEAT = LATTICE + """
+boundary f f p
+atom_style atomic
+create_box 1 box
+create_atoms 1 box
+neighbor 0.08e-6 bin
+fix sph all axisph axisymmetric 0.4e-6 dtmax 5e-10
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 conduction 209
+variable t atom 293.15+100*exp(-((x-40e-6)^2+(y-40e-6)^2)/1e-10)
+set group all d_temp v_t
+run 0
+run {steps}
+"""
+AXISPH_MECH = LATTICE + """
+boundary f f p
+atom_style atomic
+create_box 1 box
+create_atoms 1 box
+neighbor 0.08e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph axisymmetric 0.4e-6 dtmax 5e-12
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 conduction {cond} eos mie 73e9 2.0 shear 24.8e9 &
+  strength johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0
+""" + PERTURB + """
+run 0
+run {steps}
+"""
+SPH_HEAT = LATTICE + """
+boundary f f p
+atom_style sph
+create_box 1 box
+create_atoms 1 box
+neighbor 0.08e-6 bin
+mass 1 $(2700*0.4e-6*0.4e-6)
+set group all sph/rho 2700
+set group all sph/e 293.15
+pair_style sph/heatconduction
+pair_coeff 1 1 8.8e-5 1.6e-6
+fix integrate all sph/stationary
+timestep 5e-10
+run 0
+run {steps}
+"""
+SMD = LATTICE + """
+boundary sm sm p
+atom_style smd
+atom_modify map array
+comm_modify vel yes
+newton off
+create_box 1 box
+create_atoms 1 box
+set group all volume $(0.4e-6^2)
+set group all smd/mass/density 2700
+set group all diameter 1.6e-6
+neighbor 0.08e-6 bin
+neigh_modify every 1 delay 0 check yes
+""" + PERTURB + """
+{style}
+fix int all {integrate}
+timestep 5e-12
+run 0
+run {steps}
+"""
+ULSPH = ("pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT *GRADIENT_CORRECTION\n"
+         "pair_coeff 1 1 *COMMON 2700 5200 1.0 880 0 *EOS_LINEAR "
+         "*STRENGTH_LINEAR_PLASTIC 24.8e9 148.4e6 0 *END")
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+NEIGHS = re.compile(r"Ave neighs/atom = ([0-9.eE+-]+)")
+MEMORY = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| (\S+) Mbytes")
+
+
+def lattice_run(text: str, work: Path, nprocs: int, repeat: int):
+    deck = work / "in.lattice"
+    deck.write_text(text)
+    best, neighs = None, None
+    for _ in range(repeat):
+        res = run_lammps(deck, nprocs=nprocs, cwd=work)
+        if res.returncode != 0 or res.error:
+            raise SystemExit(f"{text}\n{res.output[-2000:]}")
+        loops = LOOP.findall(res.output)
+        seconds, _, steps, atoms = loops[-1]
+        neighs = float(NEIGHS.findall(res.output)[-1])
+        if best is None or float(seconds) < best[0]:
+            best = (float(seconds), int(steps), int(atoms))
+    seconds, steps, atoms = best
+    return dict(seconds=seconds, steps=steps, atoms=atoms, neighs=neighs,
+                rate=atoms * steps / seconds / nprocs)
+
+
+def lattice_table(n: int, steps: int, repeat: int, work: Path):
+    cases = [
+        ("axisph heat only", AXISPH_HEAT.format(n=n, steps=steps * 5)),
+        ("sph/heatconduction (heat only)", SPH_HEAT.format(n=n, steps=steps * 5)),
+        ("axisph mechanics only (Johnson-Cook, lambda = 0)",
+         AXISPH_MECH.format(n=n, steps=steps, cond=0)),
+        ("axisph full (Johnson-Cook + conduction)", AXISPH_MECH.format(n=n, steps=steps, cond=209)),
+        ("smd/ulsph (MACHDYN, linear plastic)",
+         SMD.format(n=n, steps=steps, style=ULSPH, integrate="smd/integrate_ulsph")),
+    ]
+    rows = []
+    for name, text in cases:
+        row = dict(name=name)
+        for nprocs in (1, 2):
+            row[nprocs] = lattice_run(text, work, nprocs, repeat)
+        rows.append(row)
+        print(f"{name}: {row[1]['rate'] / 1e6:.3f} M/s/core (1 rank), "
+              f"{row[2]['rate'] / 1e6:.3f} (2 ranks)", flush=True)
+    return rows
+
+
+def impact_scaling(level: int, work: Path):
+    out = {}
+    for nprocs in (1, 2):
+        res = run_lammps(IMPACT, dict(level=level, tend=2e-9, tdump=2e-9, restart=0,
+                                      dump="impact.dump"), nprocs=nprocs, cwd=work)
+        if res.returncode != 0 or res.error:
+            raise SystemExit(res.output[-2000:])
+        loops = LOOP.findall(res.output)
+        seconds = sum(float(x[0]) for x in loops)
+        steps = sum(int(x[2]) for x in loops)
+        atoms = int(loops[-1][3])
+        out[nprocs] = dict(seconds=seconds, steps=steps, atoms=atoms,
+                           rate=atoms * steps / seconds / nprocs)
+        print(f"impact level {level}, {nprocs} rank(s): {out[nprocs]['rate'] / 1e6:.3f} M/s/core",
+              flush=True)
+    out["efficiency"] = out[1]["seconds"] / (2.0 * out[2]["seconds"])
+    return out
+
+
+def level8(work: Path, nprocs: int = 2):
+    """A few steps of level 8 after contact: time per step, memory."""
+    cmd = ["/usr/bin/time", "-v", "mpirun", "-np", str(nprocs), lmp_executable(), "-nocite",
+           "-log", "none", "-in", str(IMPACT), "-var", "level", "8", "-var", "tend", "0.05e-9",
+           "-var", "tdump", "1", "-var", "restart", "0", "-var", "dump", "impact.dump"]
+    proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, timeout=3600)
+    loops = LOOP.findall(proc.stdout)
+    memory = MEMORY.findall(proc.stdout)
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stdout)
+    dts = [float(line.split()[2]) for line in proc.stdout.splitlines()
+           if re.match(r"^\s*\d+\s+\S+\s+[0-9.eE+-]+\s+\S+\s+\S+\s+\S+\s+\S+\s+\S+\s*$", line)]
+    seconds, _, steps, atoms = loops[-1]
+    per_step = float(seconds) / int(steps)
+    t0 = float(re.search(r"t0 (\S+)", proc.stdout).group(1))
+    dt = float(np.mean(dts[-5:]))
+    est_steps = (t0 + 40e-9) / dt
+    return dict(atoms=int(atoms), per_step=per_step, dt=dt, estimated_steps=est_steps,
+                estimated_wall=per_step * est_steps, memory_rank_mb=float(memory[-1][1]),
+                peak_rss_mb=int(rss.group(1)) / 1024.0 if rss else float("nan"),
+                nprocs=nprocs, bytes_per_particle=float(memory[-1][0]) * nprocs * 2 ** 20
+                / int(atoms))
+
+
+def ladder():
+    rows = []
+    for path in sorted(LADDER.glob("M2-level[0-9]/key_numbers.json")):
+        info = json.loads(path.read_text())
+        log = (path.parent / "log.txt").read_text()
+        loops = LOOP.findall(log)
+        steps = sum(int(x[2]) for x in loops)
+        seconds = sum(float(x[0]) for x in loops)
+        rows.append(dict(level=info["level"], n=info["n"], wall=info["wall"], steps=steps,
+                         seconds=seconds, per_step=seconds / steps, nprocs=info["nprocs"]))
+    return sorted(rows, key=lambda r: r["level"])
+
+
+def plot_growth(rows, l8):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    n = np.array([r["n"] for r in rows], dtype=float)
+    per = np.array([r["per_step"] for r in rows])
+    axes[0].loglog(n, per, "o-", label="measured (2 ranks)")
+    if l8:
+        axes[0].loglog([l8["atoms"]], [l8["per_step"]], "s", label="level 8, first steps")
+    axes[0].loglog(n, per[-1] * n / n[-1], "k--", lw=0.8, label="linear in n")
+    axes[0].set_xlabel("particles")
+    axes[0].set_ylabel("time per step (s)")
+    axes[0].legend(fontsize=8)
+    axes[0].grid(True, which="both", alpha=0.3)
+    levels = [r["level"] for r in rows]
+    axes[1].semilogy(levels, [r["wall"] for r in rows], "o-", label="measured")
+    if l8:
+        axes[1].semilogy([8], [l8["estimated_wall"]], "s", label="level 8, estimated")
+    axes[1].set_xlabel("level")
+    axes[1].set_ylabel("wall time of the 40 ns run (s)")
+    axes[1].legend(fontsize=8)
+    axes[1].grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    FIGURES.mkdir(parents=True, exist_ok=True)
+    fig.savefig(FIGURES / "perf_cost_growth.png", dpi=120)
+    plt.close(fig)
+
+
+def write_doc(args, lattice, scaling, l8, rows):
+    ul = next(r for r in lattice if r["name"].startswith("smd/ulsph"))
+    heat_peer = next(r for r in lattice if r["name"].startswith("sph/heat"))
+    lines = [
+        "# Performance",
+        "",
+        f"Produced by `python bench/performance.py --n {args.n} --steps {args.steps} "
+        f"--level {args.level} --repeat {args.repeat}` (all rows measured in that one run, "
+        "2-core machine). Throughput is particle-steps per second per core, best of "
+        f"{args.repeat}.",
+        "",
+        f"## Lattice scene ({args.n} x {args.n} particles, support radius 4 spacings)",
+        "",
+        "| style | neighbours/atom | 1 rank (M/s/core) | 2 ranks (M/s/core) | parallel efficiency "
+        "| vs smd/ulsph | vs sph/heatconduction |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in lattice:
+        eff = r[2]["rate"] / r[1]["rate"]
+        lines.append(
+            f"| {r['name']} | {r[1]['neighs']:.1f} | {r[1]['rate'] / 1e6:.3f} | "
+            f"{r[2]['rate'] / 1e6:.3f} | {eff:.2f} | {r[1]['rate'] / ul[1]['rate']:.2f} | "
+            f"{r[1]['rate'] / heat_peer[1]['rate']:.2f} |")
+    s = scaling
+    lines += [
+        "",
+        "MACHDYN runs with newton off (its requirement); its kernel diameter is set so that "
+        "the neighbour count per atom is the same as ours. smd/tlsph is not in the table: on "
+        "this lattice it stops in its first step with 'Atoms have moved too far apart' and we "
+        "did not find the setting that avoids it.",
+        "",
+        f"## Cold-spray impact, level {args.level} (full physics with contact, 2 ns after "
+        "contact)",
+        "",
+        "| ranks | particles | steps | loop time (s) | M particle-steps/s/core |",
+        "|---|---|---|---|---|",
+        f"| 1 | {s[1]['atoms']} | {s[1]['steps']} | {s[1]['seconds']:.1f} | "
+        f"{s[1]['rate'] / 1e6:.3f} |",
+        f"| 2 | {s[2]['atoms']} | {s[2]['steps']} | {s[2]['seconds']:.1f} | "
+        f"{s[2]['rate'] / 1e6:.3f} |",
+        "",
+        f"Parallel efficiency on 2 ranks: {s['efficiency']:.2f}.",
+        "",
+    ]
+    if l8:
+        lines += [
+            "## Level 8 (the paper's finest, 368 178 particles in the paper)",
+            "",
+            f"{l8['atoms']} particles on {l8['nprocs']} ranks: {l8['per_step']:.3f} s per step "
+            f"after contact, time step {l8['dt']:.3g} s, so the 40 ns run takes about "
+            f"{l8['estimated_steps']:.0f} steps and {l8['estimated_wall'] / 60:.0f} minutes "
+            "(estimate from the measured step, not a full run). Memory: "
+            f"{l8['memory_rank_mb']:.0f} MB per rank as LAMMPS counts it "
+            f"({l8['bytes_per_particle']:.0f} bytes per particle), peak resident "
+            f"{l8['peak_rss_mb']:.0f} MB for the whole job: far below the 24 GB here.",
+            "",
+        ]
+    lines += [
+        "## Cost growth over the ladder",
+        "",
+        "| level | particles | steps | loop time (s) | time per step (ms) |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(f"| {r['level']} | {r['n']} | {r['steps']} | {r['seconds']:.0f} | "
+                     f"{1e3 * r['per_step']:.1f} |")
+    lines += [
+        "",
+        "(From the ladder runs of `python bench/impact_ladder.py`, 2 ranks, earlier builds: "
+        "their times are as measured then.)",
+        "",
+        "![cost growth](figures/perf_cost_growth.png)",
+        "",
+    ]
+    DOC.write_text("\n".join(lines))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=200)
+    parser.add_argument("--steps", type=int, default=100)
+    parser.add_argument("--level", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=2)
+    parser.add_argument("--no-level8", action="store_true")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        lattice = lattice_table(args.n, args.steps, args.repeat, work)
+        scaling = impact_scaling(args.level, work)
+        l8 = None if args.no_level8 else level8(work)
+    rows = ladder()
+    plot_growth(rows, l8)
+    write_doc(args, lattice, scaling, l8, rows)
+    (ROOT / "docs" / "data").mkdir(parents=True, exist_ok=True)
+    (ROOT / "docs" / "data" / "performance.json").write_text(json.dumps(
+        dict(lattice=lattice, scaling=scaling, level8=l8, ladder=rows), indent=1,
+        default=str))
+    print(f"wrote {DOC}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,182 @@
+"""Assemble docs/stability.md from the results of the stability studies.
+
+Reads docs/data/stability_map.json (bench/stability_map.py),
+docs/data/stiff_conduction.json (bench/stiff_conduction.py) and
+docs/data/tensile.json (bench/tensile_study.py); counts the bad-input cases of
+tests/test_errors.py.
+
+    python bench/stability_report.py
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "docs" / "data"
+DOC = ROOT / "docs" / "stability.md"
+
+
+def load(name):
+    path = DATA / name
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def fmt(x, spec=".3g"):
+    return "-" if x is None else format(x, spec)
+
+
+def map_section(data):
+    if data is None:
+        return ["(run `python bench/stability_map.py`)", ""]
+    lines = [
+        f"Produced by `{data['command']}`: examples/stability-map/in.map, one parameter at a "
+        "time around the paper's scene (Al on Ti, 550 m/s, 20 um, kappa1 = 0.3, kappa2 = 0.1), "
+        f"level {data['level']}, 1 rank per run, to 40 ns after contact (scaled with the "
+        "diameter). 'Energy error' is the change of kinetic plus internal energy over the run "
+        "relative to the kinetic energy at contact; 'closest' the smallest distance of Al and "
+        "plate particles in spacings; signs of trouble are listed in the order they appeared.",
+        "",
+        "| pair | v (m/s) | D (um) | kappa1 | kappa2 | result | reached (ns) | energy error "
+        "| hottest (K) / T_m | closest | wall (s) | first signs of trouble |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in data["runs"]:
+        lines.append(
+            f"| {r['pair']} | {r['v']:g} | {r['diameter'] * 1e6:g} | {r['kappa1']:g} | "
+            f"{r['kappa2']:g} | {r['status']} | {fmt(r.get('t_end_ns'), '.1f')} | "
+            f"{fmt(r.get('energy_error'), '+.4f')} | {fmt(r.get('tmax_K'), '.0f')} / "
+            f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('closest_min'), '.2f')} | "
+            f"{r['wall']:.0f} | {r['trouble']} |")
+    lines += ["", "![stability map](figures/stability_map.png)", ""]
+    return lines
+
+
+def stiff_section(data):
+    if data is None:
+        return ["(run `python bench/stiff_conduction.py`)", ""]
+    imp = data["impact"]
+    lines = [
+        f"Produced by `{data['command']}`. The impact deck at level {imp['level']} with every "
+        f"conductivity multiplied by {imp['condscale']:g}: the explicit conduction limit tau_2 "
+        f"is {imp['step_ratio']:.1f} times below the acoustic limit tau_1 (the regime of a "
+        "particle that size / 300 or of a much finer resolution). Error: difference to the "
+        "explicit run with kappa2 = 0.025 at 10 ns (the frames land within one step of 10 ns, "
+        "which is part of the difference).",
+        "",
+        "| scheme | kappa1 | kappa2 | steps | loop time (s) | RMS dT / largest change | "
+        "max dT / largest change | RMS position / spacing |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in imp["runs"]:
+        if "failed" in r:
+            lines.append(f"| {r['heat']} | {r['kappa1']} | {r['kappa2']} | failed: {r['failed']} "
+                         "| | | | |")
+            continue
+        lines.append(
+            f"| {r['label']} | {r['kappa1']} | {r['kappa2']} | {r['steps']} | {r['time']:.1f} | "
+            f"{fmt(r.get('t_rms'))} | {fmt(r.get('t_max'))} | {fmt(r.get('pos_rms'))} |")
+    h1 = data["h1"]
+    lines += [
+        "",
+        f"Heat only, the point source H1 at {h1['dx'] * 1e6:g} um against its exact solution "
+        "(the step of subcycle and rkl2 is 'stretch' times tau_2):",
+        "",
+        "| scheme | kappa2 | stretch | steps | loop time (s) | L2 error 50 ns | L2 error 250 ns |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in h1["runs"]:
+        if "failed" in r:
+            lines.append(f"| {r['heat']} | {r['kappa2']} | {r['stretch']} | failed | | | |")
+            continue
+        lines.append(f"| {r['heat']} | {r['kappa2']} | {r['stretch']} | {r['steps']} | "
+                     f"{r['time']:.2f} | {r['l2_50']:.3g} | {r['l2_250']:.3g} |")
+    lines += ["", "![stiff conduction](figures/stiff_conduction.png)", ""]
+    return lines
+
+
+def tensile_section(data):
+    if data is None:
+        return ["(run `python bench/tensile_study.py`)", ""]
+    lines = [f"Produced by `{data['command']}`. 'Paired': the share of Al particles with a "
+             "neighbour of the same body closer than 0.2 local spacings sqrt(S) "
+             "(python/axisph/pairing.py).", ""]
+    sp = data["spall"]
+    if "rows" in sp:
+        worst = max(r["fraction"] for r in sp["rows"])
+        closest = min(r["min_ratio"] for r in sp["rows"])
+        lines += [f"Spall (elastic plates at 2 x 300 m/s, {sp['dx'] * 1e6:g} um): the largest "
+                  f"tension is {sp['max_tension_GPa']:.1f} GPa, the largest paired share "
+                  f"{100 * worst:.2f} % and the closest neighbour {closest:.2f} local spacings.",
+                  ""]
+    lines += ["| artstress eps | paired at the end | closest | " + " | ".join(
+        ["T_max r* 20 ns (C)", "sig_zz 10 ns (GPa)", "height (um)", "radius (um)",
+         "eps_p layer", "energy error", "viscous heat"]) + " |",
+        "|---|---|---|---|---|---|---|---|---|---|"]
+    for run in data["impact"]:
+        if "rows" not in run:
+            lines.append(f"| {run['eps']:g} | failed: {run.get('failed')} |||||||||")
+            continue
+        last = run["rows"][-1]
+        n = run["numbers"]
+        lines.append(
+            f"| {run['eps']:g} | {100 * last['fraction']:.2f} % | {last['min_ratio']:.3f} | "
+            f"{n['T_max_rstar_20ns_C']:.1f} | {n['sig_zz_axis_interface_10ns_GPa']:.3f} | "
+            f"{n['height_40ns_um']:.3f} | {n['splat_radius_40ns_um']:.2f} | "
+            f"{n['epsp_layer_20ns']:.2f} | {n['energy_error_of_KE0']:+.4f} | "
+            f"{n['viscous_heat_of_KE0']:.3f} |")
+    lines += ["", "![pairing](figures/tensile_pairing.png)", ""]
+    return lines
+
+
+def bad_input_count():
+    sys.path.insert(0, str(ROOT / "tests"))
+    import test_errors  # noqa: E402
+
+    return len(test_errors.CASES)
+
+
+def main() -> None:
+    lines = [
+        "# Stability on stiff and extreme cases",
+        "",
+        "Regenerate this page with the three studies below (each writes its data file) "
+        "and then `python bench/stability_report.py`.",
+        "",
+        "## Stability map",
+        "",
+    ]
+    lines += map_section(load("stability_map.json"))
+    lines += ["## Stiff conduction: sub-cycling and RKL2 super time steps", ""]
+    lines += stiff_section(load("stiff_conduction.json"))
+    lines += ["## Tensile instability", ""]
+    lines += tensile_section(load("tensile.json"))
+    lines += [
+        "## Detection and bad input",
+        "",
+        "Every run stops with one `ERROR:` line that names the atom, the step and the time "
+        "when: a temperature becomes non-finite or non-positive; a density leaves *rhoratio* "
+        "(default 0.5-2 rho0); a position or velocity becomes non-finite; an atom crosses the "
+        "axis; an atom leaves a non-periodic box (checked after each drift, before LAMMPS "
+        "would lose it); atoms of different bodies come closer than *contactmin* spacings "
+        "(default 0.2; in the impacts the closest approach stays near 0.9-1 spacing); the "
+        "explicit conduction step is unstable (with the largest stable kappa2).",
+        "",
+        f"`tests/test_errors.py` tries {bad_input_count()} distinct bad inputs (counted by "
+        "`test_error_cases_are_distinct`), each expecting its own message.",
+        "",
+        "Restart: `tests/test_mechanics_parallel.py` writes a restart file in the middle of an "
+        "impact and continues on 1 and 2 ranks and from 2 ranks to 1 (bitwise on the same "
+        "rank count, 4e-14 across); write_data / read_data keep the per-atom state (bitwise); "
+        "`tests/test_impact.py` kills the impact deck at 5 ns and resumes it from its own "
+        "restart files (`-var resume`) to the state of the uninterrupted run.",
+        "",
+    ]
+    DOC.write_text("\n".join(lines))
+    print(f"wrote {DOC}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,50 @@
+"""Particle pairing (the SPH tensile instability) measured from dumps.
+
+In axisymmetric SPH the particle area S = m / (rho r) shrinks as a ring moves
+outwards, so the distance to the nearest neighbour is compared with the local
+spacing sqrt(S) rather than with the initial spacing.  A pair closer than a
+fraction of it (default 0.2) is counted as paired: no deformation of a lattice
+brings two particles that close while keeping their areas.
+"""
+
+from __future__ import annotations
+
+from typing import Dict, List
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .dump import Frame
+
+
+def local_spacing(first: Frame, frame: Frame, dx: float, axisymmetric: bool = True) -> np.ndarray:
+    """sqrt(S) of every atom of ``frame`` (ordered by id), from its mass in ``first``."""
+    a, b = np.argsort(first["id"]), np.argsort(frame["id"])
+    rho0, r0 = first["d_rho"][a], first["x"][a] if axisymmetric else 1.0
+    rho, r = frame["d_rho"][b], frame["x"][b] if axisymmetric else 1.0
+    return dx * np.sqrt(rho0 * r0 / (rho * r))
+
+
+def pairing(frames: List[Frame], dx: float, body_type: int, threshold: float = 0.2,
+            axisymmetric: bool = True) -> List[Dict[str, float]]:
+    """Per frame: the fraction of atoms of ``body_type`` with a neighbour of the same body
+    closer than ``threshold`` local spacings, the smallest such ratio, and where the
+    paired atoms are (median z and r) and whether they are in tension."""
+    first = frames[0]
+    out = []
+    for f in frames:
+        order = np.argsort(f["id"])
+        ell = local_spacing(first, f, dx, axisymmetric)
+        sel = f["type"][order] == body_type
+        pts = np.c_[f["x"][order][sel], f["y"][order][sel]]
+        dist, _ = cKDTree(pts).query(pts, k=2)
+        ratio = dist[:, 1] / ell[sel]
+        paired = ratio < threshold
+        row = dict(time=float(f.time), fraction=float(paired.mean()), min_ratio=float(ratio.min()))
+        if paired.any():
+            row.update(z_median=float(np.median(pts[paired, 1])),
+                       r_median=float(np.median(pts[paired, 0])))
+            if "f_sph[3]" in f.columns:
+                row["tension_fraction"] = float(np.mean(f["f_sph[3]"][order][sel][paired] < 0.0))
+        out.append(row)
+    return out
