@@ -49,7 +49,7 @@ def spall(work: Path):
     if res.returncode != 0 or res.error:
         return dict(failed=res.error or "stopped")
     frames = read_dump(work / "plate.dump")
-    rows = pairing(frames, dx, 1)
+    rows = pairing(frames, dx, None)
     tension = [float(np.max(f["f_sph[4]"])) for f in frames]
     return dict(dx=dx, v=300.0, rows=rows, max_tension_GPa=max(tension) / 1e9,
                 time=res.loop_time)

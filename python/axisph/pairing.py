@@ -9,7 +9,7 @@ brings two particles that close while keeping their areas.
 
 from __future__ import annotations
 
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -25,9 +25,9 @@ def local_spacing(first: Frame, frame: Frame, dx: float, axisymmetric: bool = Tr
     return dx * np.sqrt(rho0 * r0 / (rho * r))
 
 
-def pairing(frames: List[Frame], dx: float, body_type: int, threshold: float = 0.2,
+def pairing(frames: List[Frame], dx: float, body_type: Optional[int], threshold: float = 0.2,
             axisymmetric: bool = True) -> List[Dict[str, float]]:
-    """Per frame: the fraction of atoms of ``body_type`` with a neighbour of the same body
+    """Per frame: the fraction of atoms of ``body_type`` (None: all) with a neighbour of the same body
     closer than ``threshold`` local spacings, the smallest such ratio, and where the
     paired atoms are (median z and r) and whether they are in tension."""
     first = frames[0]
@@ -35,7 +35,8 @@ def pairing(frames: List[Frame], dx: float, body_type: int, threshold: float = 0
     for f in frames:
         order = np.argsort(f["id"])
         ell = local_spacing(first, f, dx, axisymmetric)
-        sel = f["type"][order] == body_type
+        sel = (np.ones(len(order), dtype=bool) if body_type is None
+               else f["type"][order] == body_type)
         pts = np.c_[f["x"][order][sel], f["y"][order][sel]]
         dist, _ = cKDTree(pts).query(pts, k=2)
         ratio = dist[:, 1] / ell[sel]
