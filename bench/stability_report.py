@@ -127,6 +127,32 @@ def tensile_section(data):
             f"{n['height_40ns_um']:.3f} | {n['splat_radius_40ns_um']:.2f} | "
             f"{n['epsp_layer_20ns']:.2f} | {n['energy_error_of_KE0']:+.4f} | "
             f"{n['viscous_heat_of_KE0']:.3f} |")
+    plain = next((r for r in data["impact"] if r["eps"] == 0 and "rows" in r), None)
+    if plain is not None:
+        last = plain["rows"][-1]
+        where = ""
+        if "z_median" in last:
+            where = (f" The paired particles sit in the interface shear band (median z = "
+                     f"{last['z_median'] * 1e6:.2f} um above the plate, r = "
+                     f"{last['r_median'] * 1e6:.1f} um); "
+                     f"{100 * last.get('tension_fraction', 0.0):.0f} % of them are under tension "
+                     "at the end.")
+        first = plain["rows"][0]
+        shear = (f" (median equivalent plastic strain {last['epsp_median']:.1f})"
+                 if "epsp_median" in last else "")
+        crowd = (f", so the median neighbour count within 2h rises from "
+                 f"{first['neighbours_median']:.0f} to {last['neighbours_median']:.0f}"
+                 if "neighbours_median" in last else "")
+        lines += ["", "Findings: tension alone (the spall test) pairs no particles. In the "
+                  "impact a few tenths of a percent of the Al particles pair up." + where
+                  + " So this is not the tensile instability of a rebound or spall phase but "
+                  "pairing in the intensely sheared layer" + shear + ", where the particle "
+                  "areas shrink as the rings move outwards while h stays fixed" + crowd
+                  + ". The artificial stress, which acts on tensile principal stresses "
+                  "only, does not remove it and changes the key numbers by less than 1 %; it is "
+                  "an option, off by default. An adaptive smoothing length (h following "
+                  "sqrt(S)) or a kernel without the pairing instability (Wendland) are the "
+                  "likely remedies and are not built."]
     lines += ["", "![pairing](figures/tensile_pairing.png)", ""]
     return lines
 

@@ -65,7 +65,8 @@ def impact(work: Path, level: int, eps: float, nprocs: int):
     log = parse_log(res.output)
     frames = read_dump(run_dir / "impact.dump")
     numbers = key_numbers(frames, log)
-    return dict(eps=eps, level=level, wall=res.wall, rows=pairing(frames, log["dx"], 1),
+    rows = pairing(frames, log["dx"], 1, support=4.0 * log["dx"])
+    return dict(eps=eps, level=level, wall=res.wall, rows=rows,
                 numbers={k: float(numbers[k]) for k in KEYS})
 
 

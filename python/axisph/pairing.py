@@ -26,10 +26,11 @@ def local_spacing(first: Frame, frame: Frame, dx: float, axisymmetric: bool = Tr
 
 
 def pairing(frames: List[Frame], dx: float, body_type: Optional[int], threshold: float = 0.2,
-            axisymmetric: bool = True) -> List[Dict[str, float]]:
+            axisymmetric: bool = True, support: Optional[float] = None) -> List[Dict[str, float]]:
     """Per frame: the fraction of atoms of ``body_type`` (None: all) with a neighbour of the same body
     closer than ``threshold`` local spacings, the smallest such ratio, and where the
-    paired atoms are (median z and r) and whether they are in tension."""
+    paired atoms are (median z and r), whether they are in tension, their plastic strain,
+    and (with ``support``) the median number of neighbours within that distance."""
     first = frames[0]
     out = []
     for f in frames:
@@ -47,5 +48,10 @@ def pairing(frames: List[Frame], dx: float, body_type: Optional[int], threshold:
                        r_median=float(np.median(pts[paired, 0])))
             if "f_sph[3]" in f.columns:
                 row["tension_fraction"] = float(np.mean(f["f_sph[3]"][order][sel][paired] < 0.0))
+            if "d_epsp" in f.columns:
+                row["epsp_median"] = float(np.median(f["d_epsp"][order][sel][paired]))
+        if support is not None:
+            counts = np.array([len(c) - 1 for c in cKDTree(pts).query_ball_point(pts, support)])
+            row["neighbours_median"] = float(np.median(counts))
         out.append(row)
     return out
