@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RUN = ROOT / "examples" / "cold-spray-al-ti" / "run.py"
 OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
 QUANTITIES = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
-              "splat_radius_40ns_um")
+              "splat_radius_p99_40ns_um")
 
 
 def run(level: int, conduction: str, nprocs: int, reanalyze: bool = False) -> dict:
@@ -77,7 +77,8 @@ def main() -> None:
 
     keys = ("n", "wall", "T_max_rstar_20ns_C", "hot_layer_nm", "sig_zz_axis_interface_10ns_GPa",
             "plastic_flow_stops_ns", "epsp_layer_20ns", "vm_layer_over_rest_20ns",
-            "ti_heating_max_K", "ti_heating_p99_K", "ti_epsp_max", "height_40ns_um", "splat_radius_40ns_um",
+            "ti_heating_max_K", "ti_heating_p99_K", "ti_epsp_max", "height_40ns_um",
+            "splat_radius_40ns_um", "splat_radius_p99_40ns_um", "jet_particles_40ns",
             "max_penetration_dx", "energy_error_of_KE0", "viscous_heat_of_KE0")
     lines = [
         "# Al-on-Ti impact: the resolution ladder",

@@ -140,6 +140,10 @@ def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
     out["ti_epsp_max"] = float(last["d_epsp"][ti].max())
     out["height_40ns_um"] = float((last["y"][al_last].max() - last["y"][al_last].min()) * 1e6)
     out["splat_radius_40ns_um"] = float(last["x"][al_last].max() * 1e6)
+    # the radius without the fastest edge jet (a few tenths of a percent of the particles
+    # leave the rim radially at the finest levels)
+    out["splat_radius_p99_40ns_um"] = float(np.percentile(last["x"][al_last], 99.0) * 1e6)
+    out["jet_particles_40ns"] = float(np.sum(last["x"][al_last] > last["x"][ti].max()))
 
     # interpenetration: Al below the local plate surface, in spacings
     depth = 0.0
