@@ -36,7 +36,7 @@ DECK = ROOT / "examples" / "stability-map" / "in.map"
 DATA = ROOT / "docs" / "data" / "stability_map.json"
 FIGURE = ROOT / "docs" / "figures" / "stability_map.png"
 
-BASE = dict(pair="AlTi", v=550.0, diameter=20e-6, kappa1=0.3, kappa2=0.1)
+BASE = dict(pair="AlTi", v=550.0, diameter=20e-6, kappa1=0.3, kappa2=0.1, baserows=1)
 SWEEPS = {
     "kappa1": [0.2, 0.3, 0.4, 0.5, 0.6],
     "kappa2": [0.05, 0.1, 0.2, 0.3, 0.4],
@@ -44,6 +44,10 @@ SWEEPS = {
     "diameter": [5e-6, 20e-6, 50e-6],
     "pair": ["AlTi", "CuAl", "AlSteel", "WTi"],
 }
+# a rigid base of one row lets the heaviest and fastest impacts push a plate particle
+# through it; the same runs with a base as thick as the kernel support
+THICK_BASE = [dict(BASE, v=1000.0, baserows=4), dict(BASE, v=1500.0, baserows=4),
+              dict(BASE, pair="CuAl", baserows=4), dict(BASE, pair="WTi", baserows=4)]
 # melting temperature of the particle material (Johnson-Cook T_m)
 MELT = {"AlTi": 903.0, "CuAl": 1356.0, "AlSteel": 903.0, "WTi": 1723.0}
 ROW = re.compile(r"^\s*(\d+)" + r"\s+(\S+)" * 8 + r"\s*$")
@@ -58,7 +62,7 @@ def configurations():
             if ident not in seen:
                 seen.add(ident)
                 out.append(cfg)
-    return out
+    return out + THICK_BASE
 
 
 def analyse(cfg, output: str, wall: float):
@@ -107,7 +111,8 @@ def analyse(cfg, output: str, wall: float):
 
 
 def run_one(cfg, level: int, work: Path, deck: Path):
-    tag = "-".join(f"{k}_{v:g}" if isinstance(v, float) else f"{k}_{v}" for k, v in cfg.items())
+    tag = "-".join(f"{k}_{v:g}" if isinstance(v, (int, float)) else f"{k}_{v}"
+                   for k, v in cfg.items())
     run_dir = work / tag
     run_dir.mkdir()
     scale = cfg["diameter"] / 20e-6
@@ -126,23 +131,32 @@ def label_of(key, value):
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
+def colour(run) -> str:
+    if run["status"] != "completed":
+        return "tab:red"
+    return "tab:green" if run["trouble"] == "none" else "tab:orange"
+
+
 def plot(result) -> None:
     runs = result["runs"]
-    fig, axes = plt.subplots(1, len(SWEEPS), figsize=(17, 3.8))
-    for ax, (key, values) in zip(axes, SWEEPS.items()):
-        xs, energies, colours, labels = [], [], [], []
-        for k, value in enumerate(values):
-            run = next(r for r in runs if all(r[c] == v for c, v in dict(BASE, **{key: value}).items()))
-            xs.append(k)
-            energies.append(abs(run.get("energy_error", np.nan)) * 100)
-            colours.append("tab:green" if run["status"] == "completed" and run["trouble"] == "none"
-                           else "tab:orange" if run["status"] == "completed" else "tab:red")
-            labels.append(label_of(key, value))
-        ax.bar(xs, [e if np.isfinite(e) else 0.0 for e in energies], color=colours)
+
+    def find(cfg):
+        return next(r for r in runs if all(r[c] == v for c, v in cfg.items()))
+
+    panels = [(key, [(label_of(key, v), find(dict(BASE, **{key: v}))) for v in values])
+              for key, values in SWEEPS.items()]
+    panels.append(("4 base rows", [(c["pair"] if c["pair"] != "AlTi" else f"{c['v']:g}",
+                                    find(c)) for c in THICK_BASE]))
+    fig, axes = plt.subplots(1, len(panels), figsize=(19, 3.8))
+    for ax, (title, entries) in zip(axes, panels):
+        xs = list(range(len(entries)))
+        energies = [abs(run.get("energy_error", np.nan)) * 100 for _, run in entries]
+        ax.bar(xs, [e if np.isfinite(e) else 0.0 for e in energies],
+               color=[colour(run) for _, run in entries])
         ax.axhline(1.0, color="gray", ls="--", lw=0.8)
         ax.set_xticks(xs)
-        ax.set_xticklabels(labels, fontsize=8)
-        ax.set_title(key, fontsize=9)
+        ax.set_xticklabels([label for label, _ in entries], fontsize=8)
+        ax.set_title(title, fontsize=9)
         ax.set_ylabel("|energy error| (% of KE0)")
     fig.suptitle("stability map (green: clean, orange: completed with a warning sign, "
                  "red: stopped)", fontsize=9)

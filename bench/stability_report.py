@@ -39,17 +39,48 @@ def map_section(data):
         "relative to the kinetic energy at contact; 'closest' the smallest distance of Al and "
         "plate particles in spacings; signs of trouble are listed in the order they appeared.",
         "",
-        "| pair | v (m/s) | D (um) | kappa1 | kappa2 | result | reached (ns) | energy error "
-        "| hottest (K) / T_m | closest | wall (s) | first signs of trouble |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| pair | v (m/s) | D (um) | kappa1 | kappa2 | base rows | result | reached (ns) | "
+        "energy error | hottest (K) / T_m | closest | wall (s) | first signs of trouble |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["runs"]:
         lines.append(
             f"| {r['pair']} | {r['v']:g} | {r['diameter'] * 1e6:g} | {r['kappa1']:g} | "
-            f"{r['kappa2']:g} | {r['status']} | {fmt(r.get('t_end_ns'), '.1f')} | "
+            f"{r['kappa2']:g} | {r.get('baserows', 1)} | {r['status']} | "
+            f"{fmt(r.get('t_end_ns'), '.1f')} | "
             f"{fmt(r.get('energy_error'), '+.4f')} | {fmt(r.get('tmax_K'), '.0f')} / "
             f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('closest_min'), '.2f')} | "
             f"{r['wall']:.0f} | {r['trouble']} |")
+    runs = data["runs"]
+    done = [r for r in runs if r["status"] == "completed"]
+    stopped = [r for r in runs if r["status"] != "completed"]
+    box = [r for r in stopped if "left the box" in (r.get("error") or "")]
+    dens = [r for r in stopped if "density" in (r.get("error") or "")]
+    early = [r for r in runs if "T_m at 0.0 ns" in r["trouble"]]
+    k1 = sorted(r["kappa1"] for r in done if r["pair"] == "AlTi" and r["v"] == 550.0
+                and r["diameter"] == 20e-6 and r.get("baserows", 1) == 1)
+    lines += [
+        "",
+        f"Findings: {len(done)} of {len(runs)} runs reach the end. Explicit steps are stable up "
+        f"to kappa1 = {max(k1):g} here (the default 0.3 leaves a margin); above it the density "
+        "check stops the run within tens of steps, naming the atom "
+        f"({len([r for r in dens if r['kappa1'] > max(k1)])} run(s)). kappa2 up to 0.4 is stable in this scene because the acoustic "
+        "limit is far below the conduction limit at this size (the conduction check of the "
+        f"heat-only scenes still applies). {len(early)} of the {len(runs)} runs show the same "
+        "first warning sign: the artificial viscosity between the approaching bodies heats "
+        "the first particle layers above the melting point of the particle before geometric "
+        "contact (t = 0), see the results page; the slowest (300 m/s) and the smallest "
+        "(5 um) impacts do not. "
+        f"{len(box)} run(s) stop because a plate particle next to the axis is squeezed "
+        "through the particle rows of the rigid base and leaves the box (the box check names "
+        "it): the fastest impacts (1000, 1500 m/s) and the dense particles (Cu, W). A base "
+        "four rows thick (the kernel support) delays this but does not prevent it (the 1000 "
+        "and 1500 m/s runs then get further and stop on the density or temperature check "
+        "in the extreme deformation at the rim): the SPH "
+        "force has no hard core, so a particle row is not a rigid wall under several GPa. "
+        "A wall boundary (mirror particles below the base or a wall force) is the remedy and "
+        "is not built; the paper's Al-on-Ti case at 550 m/s is not affected.",
+    ]
     lines += ["", "![stability map](figures/stability_map.png)", ""]
     return lines
 
