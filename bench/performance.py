@@ -187,7 +187,7 @@ def level8(work: Path, nprocs: int = 2):
     """A few steps of level 8 after contact: time per step, memory."""
     cmd = ["/usr/bin/time", "-v", "mpirun", "-np", str(nprocs), lmp_executable(), "-nocite",
            "-log", "none", "-in", str(IMPACT), "-var", "level", "8", "-var", "tend", "0.05e-9",
-           "-var", "tdump", "1", "-var", "restart", "0", "-var", "dump", "impact.dump"]
+           "-var", "tdump", "1e-9", "-var", "restart", "0", "-var", "dump", "impact.dump"]
     proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True, timeout=3600)
     loops = LOOP.findall(proc.stdout)
@@ -215,8 +215,12 @@ def ladder():
         loops = LOOP.findall(log)
         steps = sum(int(x[2]) for x in loops)
         seconds = sum(float(x[0]) for x in loops)
+        # the first loop runs to the contact; the steps after it cost more as the particle
+        # flattens and the neighbour lists grow
+        growth = (float(loops[-1][0]) / int(loops[-1][2])) / (float(loops[0][0]) / int(loops[0][2]))
         rows.append(dict(level=info["level"], n=info["n"], wall=info["wall"], steps=steps,
-                         seconds=seconds, per_step=seconds / steps, nprocs=info["nprocs"]))
+                         seconds=seconds, per_step=seconds / steps, nprocs=info["nprocs"],
+                         growth=growth))
     return sorted(rows, key=lambda r: r["level"])
 
 
@@ -291,18 +295,64 @@ def write_doc(args, lattice, scaling, l8, rows):
         "",
     ]
     if l8:
+        fine = [r for r in rows if r["level"] >= 5]
+        growth = float(np.mean([r["growth"] for r in fine])) if fine else 1.0
         lines += [
             "## Level 8 (the paper's finest, 368 178 particles in the paper)",
             "",
             f"{l8['atoms']} particles on {l8['nprocs']} ranks: {l8['per_step']:.3f} s per step "
-            f"after contact, time step {l8['dt']:.3g} s, so the 40 ns run takes about "
-            f"{l8['estimated_steps']:.0f} steps and {l8['estimated_wall'] / 60:.0f} minutes "
-            "(estimate from the measured step, not a full run). Memory: "
+            f"in the first steps, time step {l8['dt']:.3g} s, so the 40 ns run takes about "
+            f"{l8['estimated_steps']:.0f} steps. At the first steps' cost that is "
+            f"{l8['estimated_wall'] / 60:.0f} minutes; over the ladder runs of levels "
+            f"{', '.join(str(r['level']) for r in fine)} the average step after contact cost "
+            f"{growth:.2f} times a step before it (the neighbour lists grow as the particle "
+            f"flattens), so the full run would take about "
+            f"{growth * l8['estimated_wall'] / 60:.0f} minutes (an estimate from measured "
+            "steps, not a full run). Memory: "
             f"{l8['memory_rank_mb']:.0f} MB per rank as LAMMPS counts it "
             f"({l8['bytes_per_particle']:.0f} bytes per particle), peak resident "
             f"{l8['peak_rss_mb']:.0f} MB for the whole job: far below the 24 GB here.",
             "",
         ]
+    full = next(r for r in lattice if r["name"].startswith("axisph full"))
+    mech = next(r for r in lattice if r["name"].startswith("axisph mechanics"))
+    heat = next(r for r in lattice if r["name"].startswith("axisph heat"))
+    ladder_wall = sum(r["wall"] for r in rows)
+    l8_wall = (float(np.mean([r["growth"] for r in rows if r["level"] >= 5]))
+               * l8["estimated_wall"]) if l8 else float("nan")
+
+    def verdict(ok):
+        return "met" if ok else "missed"
+
+    goals = [
+        ("full physics >= 2.0 M particle-steps/s/core (impact, 1 rank)",
+         f"{s[1]['rate'] / 1e6:.2f}", verdict(s[1]["rate"] >= 2e6)),
+        ("full physics >= 3 x smd/ulsph (lattice, 1 rank)",
+         f"{full[1]['rate'] / ul[1]['rate']:.2f} x", verdict(full[1]["rate"] >= 3 * ul[1]["rate"])),
+        ("heat only >= sph/heatconduction (1 rank)",
+         f"{heat[1]['rate'] / heat_peer[1]['rate']:.2f} x",
+         verdict(heat[1]["rate"] >= heat_peer[1]["rate"])),
+        ("mechanics only cheaper than full physics",
+         f"{mech[1]['rate'] / full[1]['rate']:.2f} x the full rate",
+         verdict(mech[1]["rate"] > full[1]["rate"])),
+        ("2 ranks >= 90 % parallel efficiency (impact)", f"{s['efficiency']:.2f}",
+         verdict(s["efficiency"] >= 0.9)),
+        ("level 8 to 40 ns in < 30 min", f"about {l8_wall / 60:.0f} min (estimate)",
+         verdict(l8_wall < 1800)),
+        ("the whole ladder with conduction in < 60 min",
+         f"levels 1-{rows[-1]['level']}: {ladder_wall / 60:.0f} min, plus level 8",
+         verdict(ladder_wall + (l8_wall if l8 else 0.0) < 3600)),
+    ]
+    lines += ["## Goals of the performance issue", "", "| goal | measured | |", "|---|---|---|"]
+    lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
+    lines += [
+        "",
+        "Not measured by this script: the cost of contact for a single body (a pair of the "
+        "same body skips the contact branch; there is no contact pass to skip), threads "
+        "(no /omp variant is built). The parallel efficiency varies between runs of this "
+        "script by about 0.1 on this machine (an earlier run gave 0.85 for the impact where this one gives the value above).",
+        "",
+    ]
     lines += [
         "## Cost growth over the ladder",
         "",
@@ -330,7 +380,20 @@ def main() -> None:
     parser.add_argument("--level", type=int, default=5)
     parser.add_argument("--repeat", type=int, default=2)
     parser.add_argument("--no-level8", action="store_true")
+    parser.add_argument("--from-json", action="store_true",
+                        help="rewrite the page from docs/data/performance.json, do not run")
     args = parser.parse_args()
+    if args.from_json:
+        saved = json.loads((ROOT / "docs" / "data" / "performance.json").read_text())
+        args.n, args.steps, args.level, args.repeat = (saved["args"][k] for k in
+                                                       ("n", "steps", "level", "repeat"))
+        lattice = [{**r, 1: r["1"], 2: r["2"]} for r in saved["lattice"]]
+        scaling = {**saved["scaling"], 1: saved["scaling"]["1"], 2: saved["scaling"]["2"]}
+        rows = ladder()
+        plot_growth(rows, saved["level8"])
+        write_doc(args, lattice, scaling, saved["level8"], rows)
+        print(f"wrote {DOC}")
+        return
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         lattice = lattice_table(args.n, args.steps, args.repeat, work)
@@ -341,7 +404,8 @@ def main() -> None:
     write_doc(args, lattice, scaling, l8, rows)
     (ROOT / "docs" / "data").mkdir(parents=True, exist_ok=True)
     (ROOT / "docs" / "data" / "performance.json").write_text(json.dumps(
-        dict(lattice=lattice, scaling=scaling, level8=l8, ladder=rows), indent=1,
+        dict(args=dict(n=args.n, steps=args.steps, level=args.level, repeat=args.repeat),
+             lattice=lattice, scaling=scaling, level8=l8, ladder=rows), indent=1,
         default=str))
     print(f"wrote {DOC}")
 

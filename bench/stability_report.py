@@ -124,6 +124,27 @@ def stiff_section(data):
             continue
         lines.append(f"| {r['heat']} | {r['kappa2']} | {r['stretch']} | {r['steps']} | "
                      f"{r['time']:.2f} | {r['l2_50']:.3g} | {r['l2_250']:.3g} |")
+    runs = {(r["heat"], r["kappa1"], r["kappa2"]): r for r in imp["runs"] if "time" in r}
+    ex = runs.get(("explicit", 0.3, 0.1))
+    sc = runs.get(("subcycle", 0.3, 0.1))
+    rk = runs.get(("rkl2", 0.3, 0.1))
+    if ex and sc and rk:
+        lines += [
+            "",
+            f"Findings: with the conduction limit {imp['step_ratio']:.0f} times below the "
+            f"acoustic one, sub-cycling runs the impact {ex['time'] / sc['time']:.1f} times and "
+            f"RKL2 {ex['time'] / rk['time']:.1f} times faster than explicit steps. Their "
+            f"temperature differs from the reference by {100 * sc['t_rms']:.2f} % and "
+            f"{100 * rk['t_rms']:.2f} % (RMS of the largest change) against "
+            f"{100 * ex['t_rms']:.3f} % for the explicit run; halving kappa1 halves that "
+            "difference, so it is the error of the 15 times longer mechanical step, not of the "
+            "conduction stages. In the heat-only point-source test sub-cycling reproduces the "
+            "explicit result; RKL2 needs no stability limit but resolves the initial spike "
+            "poorly at 30 tau_2 per step (its 50 ns error), and converges to the explicit "
+            "scheme's time-converged error, which is larger than that of explicit steps at "
+            "kappa2 = 0.1: forward Euler's time error partly cancels the spatial error of "
+            "the conduction sum there.",
+        ]
     lines += ["", "![stiff conduction](figures/stiff_conduction.png)", ""]
     return lines
 
