@@ -239,7 +239,8 @@ def main() -> None:
         "(default 0.5-2 rho0); a position or velocity becomes non-finite; an atom crosses the "
         "axis; an atom leaves a non-periodic box (checked after each drift, before LAMMPS "
         "would lose it); atoms of different bodies come closer than *contactmin* spacings "
-        "(default 0.2; in the impacts the closest approach stays near 0.9-1 spacing); the "
+        "(default 0.05; the closest approach is about 0.9 spacings in the cold-spray impact "
+        "and 0.09 in the mirror-image sphere impact at 0.5 um); the "
         "explicit conduction step is unstable (with the largest stable kappa2).",
         "",
         f"`tests/test_errors.py` tries {bad_input_count()} distinct bad inputs (counted by "

@@ -153,8 +153,8 @@ CASES.update({
                                   "contactmin must be in [0,1), got 1"),
     "atom leaves the box": (mech(extra="\nvelocity all set 2000 0 0 units box\nrun 400")
                             .replace("run 1\n", ""), "left the box at step"),
-    "bodies overlap": (mech(extra="\nlattice sq 0.4e-6 origin 0.6 0.5 0\ncreate_atoms 2 box"),
-                       "of different bodies are 0.1 spacings apart"),
+    "bodies overlap": (mech(extra="\nlattice sq 0.4e-6 origin 0.52 0.5 0\ncreate_atoms 2 box"),
+                       "of different bodies are 0.02 spacings apart"),
     "units metal": (deck().replace("units si", "units metal"),
                     "without force or energy conversion factors (si, cgs, micro, nano), got units"
                     " metal"),

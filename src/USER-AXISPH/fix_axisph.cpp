@@ -33,7 +33,7 @@ static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
 static constexpr double DEFAULT_RHO_LO = 0.5;
 static constexpr double DEFAULT_RHO_HI = 2.0;
-static constexpr double DEFAULT_CONTACT_MIN = 0.2;
+static constexpr double DEFAULT_CONTACT_MIN = 0.05;
 
 // per-atom custom properties of the state, in the order of the idx_* members
 // values per atom of the forward communication with mechanics (rho, T, S, v)
