@@ -193,7 +193,11 @@ def write_doc(rows, spacings, nprocs, doc: Path):
         + ", ".join(f"{x:.2f}" for x in o50) + "; at 250 ns " + ", ".join(f"{x:.2f}" for x in o250)
         + ".",
         "",
-        "The error falls as kappa2 grows from 0.05 to 0.1: the time error of the explicit step cancels part of the spatial error of the conduction sum, so the kappa2 = 0.1 rows lie below the time-converged error (at 0.2 um and 50 ns about 3.5e-3, from the small RKL2 steps of docs/stability.md); the orders above are those of the scheme as run, at kappa2 = 0.1.",
+        ("The error falls as kappa2 grows from 0.05 to 0.1: the time error of the explicit"
+         " step cancels part of the spatial error of the conduction sum, so the kappa2 = "
+         "0.1 rows lie below the time-converged error (at 0.2 um and 50 ns about 3.5e-3: "
+         "the RKL2 run with steps of 3 tau_2 in docs/stability.md, converged in time); the"
+         " orders above are those of the scheme as run, at kappa2 = 0.1."),
         "",
         "![H1 error vs run time, 50 ns](figures/h1_error_time_50ns.png)",
         "![H1 error vs run time, 250 ns](figures/h1_error_time_250ns.png)",
