@@ -147,8 +147,6 @@ CASES.update({
                             "heat must be explicit, subcycle or rkl2, got implicit"),
     "no step limit at all": (deck(coeffs="pair_coeff * * rho0 2700 cv 880\n"),
                              "no time step limit applies (no mechanics, no conduction)"),
-    "unknown avgradient": (mech(pair="pair_style axisph avgradient smooth\n"),
-                           "avgradient must be corrected or raw, got smooth"),
     "negative artstress": (mech(pair="pair_style axisph artstress -1 4\n"),
                            "artstress needs eps >= 0 and n > 0, got -1 4"),
     "contactmin of one spacing": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 contactmin 1\n"),

@@ -63,7 +63,6 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   av_alpha = DEFAULT_AV_ALPHA;
   av_beta = DEFAULT_AV_BETA;
   av_eps = DEFAULT_AV_EPS;
-  av_raw = 0;
   art_eps = 0.0;
   art_n = DEFAULT_ART_N;
   art_wref = 1.0;
@@ -181,12 +180,6 @@ void PairAxisph::settings(int narg, char **arg)
                    "Pair style axisph: viscosity needs alpha, beta >= 0 and eps > 0, got {} {} {}",
                    av_alpha, av_beta, av_eps);
       iarg += 4;
-    } else if (key == "avgradient") {
-      const std::string name = word(1);
-      if (name != "corrected" && name != "raw")
-        error->all(FLERR, "Pair style axisph: avgradient must be corrected or raw, got {}", name);
-      av_raw = (name == "raw") ? 1 : 0;
-      iarg += 2;
     } else if (key == "artstress") {
       art_eps = value(1);
       art_n = value(2);
@@ -593,10 +586,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       const double rbar = (CONSERVE && AXISYM) ? 0.5 * (x[a][0] + x[b][0]) : 1.0;
       const double pi = rbar * viscosity(dr, dz, dvr, dvz, 0.5 * (csound[a] + csound[b]),
                                          0.5 * (rho[a] + rho[b]));
-      // the viscosity acts along the mean corrected gradient, or along the raw kernel
-      // gradient, which keeps every pair's viscous heat >= 0 (av_raw)
-      const double mgr = av_raw ? wr : 0.5 * (gar + gbr);
-      const double mgz = av_raw ? wz : 0.5 * (gaz + gbz);
+      const double mgr = 0.5 * (gar + gbr), mgz = 0.5 * (gaz + gbz);
       fr = sa.r * ar + sb.r * br + pi * mgr;
       fz = sa.r * az + sb.r * bz + pi * mgz;
       heat = 0.5 * pi * (dvr * mgr + dvz * mgz);

@@ -81,7 +81,6 @@ class PairAxisph : public Pair {
   int heat_flag;    // 1 if any material conducts heat
   int mech_flag;    // 1 if the materials have an equation of state: stresses and motion
   double av_alpha, av_beta, av_eps;    // artificial viscosity of eq. 10
-  int av_raw;                          // 1: viscosity along the raw kernel gradient
   double art_eps, art_n;    // artificial stress factor and exponent (0: none)
   double art_wref;          // kernel value at one spacing, the scale of f = w / w(dx)
   int axisym;
