@@ -4,7 +4,8 @@ Runs examples/stability-map/in.map one parameter at a time around the paper's
 scene (Al on Ti, 550 m/s, 20 um, level 2, kappa1 = 0.3, kappa2 = 0.1) and
 records for each run: whether it reached the end (40 ns after contact, scaled
 with the diameter), the first sign of trouble, the energy error, the hottest
-particle, the closest approach of the two bodies, and the run time.
+particle, how far an atom got into the other body (the largest share of its
+kernel sum from the other body), and the run time.
 
 Writes docs/data/stability_map.json and docs/figures/stability_map.png;
 bench/stability_report.py puts them into docs/stability.md.
@@ -84,13 +85,13 @@ def analyse(cfg, output: str, wall: float):
     if len(data) == 0:
         out.update(status="failed before contact", trouble=error or "no output")
         return out
-    t, ke, total, tmax, closest = data[:, 1], data[:, 3], data[:, 5], data[:, 6], data[:, 8]
+    t, ke, total, tmax, embedded = data[:, 1], data[:, 3], data[:, 5], data[:, 6], data[:, 8]
     ke0 = ke[0]
     energy = (total - total[0]) / ke0
     out.update(t_end_ns=float(t[-1] * 1e9), energy_error=float(energy[-1]),
                energy_error_max=float(np.max(np.abs(energy))), tmax_K=float(np.max(tmax)),
                tmax_over_tm=float(np.max(tmax) / MELT[cfg["pair"]]),
-               closest_min=float(np.min(closest)))
+               embedded_max=float(np.max(embedded)))
     signs = []
     over = np.where(np.abs(energy) > 0.01)[0]
     if len(over):
@@ -98,9 +99,9 @@ def analyse(cfg, output: str, wall: float):
     melt = np.where(tmax > MELT[cfg["pair"]])[0]
     if len(melt):
         signs.append((t[melt[0]], "particle T above its T_m"))
-    near = np.where(closest < 0.5)[0]
-    if len(near):
-        signs.append((t[near[0]], "bodies closer than 0.5 spacing"))
+    inside = np.where(embedded > 0.6)[0]
+    if len(inside):
+        signs.append((t[inside[0]], "an atom with > 0.6 of its kernel sum from the other body"))
     signs.sort()
     trouble = [f"{what} at {when * 1e9:.1f} ns" for when, what in signs]
     if error:

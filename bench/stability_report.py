@@ -36,11 +36,11 @@ def map_section(data):
         "time around the paper's scene (Al on Ti, 550 m/s, 20 um, kappa1 = 0.3, kappa2 = 0.1), "
         f"level {data['level']}, 1 rank per run, to 40 ns after contact (scaled with the "
         "diameter). 'Energy error' is the change of kinetic plus internal energy over the run "
-        "relative to the kinetic energy at contact; 'closest' the smallest distance of Al and "
-        "plate particles in spacings; signs of trouble are listed in the order they appeared.",
+        "relative to the kinetic energy at contact; 'embedded' the largest share of an atom's "
+        "kernel sum that comes from the other body (about 0.5 at an interface, 1 inside); signs of trouble are listed in the order they appeared.",
         "",
         "| pair | v (m/s) | D (um) | kappa1 | kappa2 | base rows | result | reached (ns) | "
-        "energy error | hottest (K) / T_m | closest | wall (s) | first signs of trouble |",
+        "energy error | hottest (K) / T_m | embedded | wall (s) | first signs of trouble |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["runs"]:
@@ -49,7 +49,7 @@ def map_section(data):
             f"{r['kappa2']:g} | {r.get('baserows', 1)} | {r['status']} | "
             f"{fmt(r.get('t_end_ns'), '.1f')} | "
             f"{fmt(r.get('energy_error'), '+.4f')} | {fmt(r.get('tmax_K'), '.0f')} / "
-            f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('closest_min'), '.2f')} | "
+            f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('embedded_max'), '.2f')} | "
             f"{r['wall']:.0f} | {r['trouble']} |")
     runs = data["runs"]
     done = [r for r in runs if r["status"] == "completed"]
@@ -217,6 +217,9 @@ def bad_input_count():
 
 
 def main() -> None:
+    data = load("stability_map.json")
+    embedded_ok = max((r.get("embedded_max", 0.0) for r in (data or {}).get("runs", [])
+                       if r["status"] == "completed"), default=float("nan"))
     lines = [
         "# Stability on stiff and extreme cases",
         "",
@@ -238,9 +241,10 @@ def main() -> None:
         "when: a temperature becomes non-finite or non-positive; a density leaves *rhoratio* "
         "(default 0.5-2 rho0); a position or velocity becomes non-finite; an atom crosses the "
         "axis; an atom leaves a non-periodic box (checked after each drift, before LAMMPS "
-        "would lose it); atoms of different bodies come closer than *contactmin* spacings "
-        "(default 0.05; the closest approach is about 0.9 spacings in the cold-spray impact "
-        "and 0.09 in the mirror-image sphere impact at 0.5 um); the "
+        "would lose it); an atom gets more than *embed* (default 0.75) of its kernel sum from "
+        "another body, i.e. it has passed into that body (at interfaces the share stays near "
+        f"0.5: at most {embedded_ok:.2f} in the completed runs of the map; interface particles "
+        "can come far closer than a spacing, so distance is no criterion); the "
         "explicit conduction step is unstable (with the largest stable kappa2).",
         "",
         f"`tests/test_errors.py` tries {bad_input_count()} distinct bad inputs (counted by "

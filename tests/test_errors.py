@@ -149,12 +149,12 @@ CASES.update({
                              "no time step limit applies (no mechanics, no conduction)"),
     "negative artstress": (mech(pair="pair_style axisph artstress -1 4\n"),
                            "artstress needs eps >= 0 and n > 0, got -1 4"),
-    "contactmin of one spacing": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 contactmin 1\n"),
-                                  "contactmin must be in [0,1), got 1"),
+    "embed below one half": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 embed 0.4\n"),
+                             "embed must be in (0.5,1], got 0.4"),
     "atom leaves the box": (mech(extra="\nvelocity all set 2000 0 0 units box\nrun 400")
                             .replace("run 1\n", ""), "left the box at step"),
-    "bodies overlap": (mech(extra="\nlattice sq 0.4e-6 origin 0.52 0.5 0\ncreate_atoms 2 box"),
-                       "of different bodies are 0.02 spacings apart"),
+    "atom inside another body": (mech(extra="\ncreate_atoms 2 single 1.6e-6 1.6e-6 0 units box"),
+                                 "is inside another body at step 0"),
     "units metal": (deck().replace("units si", "units metal"),
                     "without force or energy conversion factors (si, cgs, micro, nano), got units"
                     " metal"),

@@ -33,7 +33,7 @@ static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
 static constexpr double DEFAULT_RHO_LO = 0.5;
 static constexpr double DEFAULT_RHO_HI = 2.0;
-static constexpr double DEFAULT_CONTACT_MIN = 0.05;
+static constexpr double DEFAULT_EMBED_MAX = 0.75;
 
 // per-atom custom properties of the state, in the order of the idx_* members
 // values per atom of the forward communication with mechanics (rho, T, S, v)
@@ -67,8 +67,8 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   temp_init = DEFAULT_TEMP;
 
   heat_scheme = EXPLICIT;
-  contact_min = DEFAULT_CONTACT_MIN;
-  closest = 0.0;
+  embed_max = DEFAULT_EMBED_MAX;
+  embedded = 0.0;
   rho_lo = DEFAULT_RHO_LO;
   rho_hi = DEFAULT_RHO_HI;
   motionbit = groupbit;
@@ -105,10 +105,10 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
         motionbit = group->bitmask[igroup_motion];
       }
       iarg += 2;
-    } else if (key == "contactmin") {
-      contact_min = value(1);
-      if (contact_min < 0.0 || contact_min >= 1.0)
-        error->all(FLERR, "Fix axisph: contactmin must be in [0,1), got {}", contact_min);
+    } else if (key == "embed") {
+      embed_max = value(1);
+      if (embed_max <= 0.5 || embed_max > 1.0)
+        error->all(FLERR, "Fix axisph: embed must be in (0.5,1], got {}", embed_max);
       iarg += 2;
     } else if (key == "heat") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix axisph heat", error);
@@ -700,28 +700,39 @@ void FixAxisph::check_box()
 }
 
 /* ----------------------------------------------------------------------
-   the closest atoms of different bodies; closer than contactmin spacings
-   the bodies pass through each other
+   an atom that passed into another body has most of its kernel sum from
+   that body; at an interface the share of the other bodies is at most
+   about one half (0.50 measured in the impact examples)
 ------------------------------------------------------------------------- */
 
 void FixAxisph::check_contact()
 {
+  const double *wsum = pair->shepard_sum();
+  const double *wbody = pair->body_shepard_sum();
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
   struct {
     double value;
     int rank;
-  } in{sqrt(pair->closest_contact_sq()), comm->me}, out{0.0, 0};
-  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  const double support = 2.0 * pair->smoothing_length();
-  closest = std::min(out.value, support) / dx;
-  if (closest >= contact_min) return;
-  tagint pair_tags[2] = {pair->closest_contact_pair()[0], pair->closest_contact_pair()[1]};
-  MPI_Bcast(pair_tags, 2, MPI_LMP_TAGINT, out.rank, world);
+  } in{0.0, comm->me}, out{0.0, 0};
+  tagint worst = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(wsum[i] > 0.0)) continue;
+    const double share = 1.0 - wbody[i] / wsum[i];
+    if (share > in.value) {
+      in.value = share;
+      worst = tag[i];
+    }
+  }
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  embedded = out.value;
+  if (embedded <= embed_max) return;
+  MPI_Bcast(&worst, 1, MPI_LMP_TAGINT, out.rank, world);
   error->all(FLERR,
-             "Fix axisph: atoms {} and {} of different bodies are {:.3g} spacings apart at step "
-             "{} (t = {:.6g}), below contactmin = {}: the bodies pass through each other "
-             "(lower kappa1, now {}, or raise the resolution)",
-             pair_tags[0], pair_tags[1], closest, update->ntimestep, current_time(), contact_min,
-             kappa1);
+             "Fix axisph: atom {} is inside another body at step {} (t = {:.6g}): {:.3g} of its "
+             "kernel sum comes from other bodies (embed limit {}); the bodies pass through each "
+             "other (lower kappa1, now {}, or raise the resolution)",
+             worst, update->ntimestep, current_time(), embedded, embed_max, kappa1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -939,8 +950,8 @@ void FixAxisph::sum_energies(double &ke, double &ie, double &heat) const
    6 total energy, 7 heat content sum m C_V T, 8 conduction stability number
    dt max_i sum_j |a_ij| (unstable above 2), 9 heat put in by the artificial
    viscosity and 10 by the contact force along interfaces since the fix was defined,
-   11 conduction stages of the last step (0 with heat explicit), 12 closest
-   distance of atoms of different bodies in spacings (at most the kernel support)
+   11 conduction stages of the last step (0 with heat explicit), 12 largest share
+   of an atom's kernel sum that comes from other bodies
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
@@ -950,7 +961,7 @@ double FixAxisph::compute_vector(int n)
   if (n == 8) return heat_viscous;
   if (n == 9) return heat_sliding;
   if (n == 10) return nstages;
-  if (n == 11) return closest;
+  if (n == 11) return embedded;
   if (n == 1) return tau1;
   if (n == 2) return tau2;
   double ke, ie, heat;

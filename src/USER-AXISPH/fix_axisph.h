@@ -70,8 +70,8 @@ class FixAxisph : public Fix {
   enum { EXPLICIT, SUBCYCLE, RKL2 };
   int heat_scheme;        // conduction integration: keyword heat
   int nstages;           // conduction stages of the last step
-  double contact_min;    // smallest allowed distance of different bodies, in spacings
-  double closest;        // closest distance of different bodies of the last step, in spacings
+  double embed_max;    // largest allowed share of an atom's kernel sum from other bodies
+  double embedded;     // that share, largest over the atoms, of the last step
   int comm_temp_only;    // 1 while a forward communication moves only the temperature
   std::vector<double> t0, l0, yprev, ycur;    // conduction stages of owned atoms
 

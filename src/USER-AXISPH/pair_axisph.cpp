@@ -22,7 +22,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace Axisph;
@@ -72,8 +71,6 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   rate_step = -1;
   rate_max = 0.0;
   rate_tag = 0;
-  closest_sq = std::numeric_limits<double>::max();
-  closest_pair[0] = closest_pair[1] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -650,11 +647,6 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     }
   };
 
-  if (FORCES) {
-    closest_sq = std::numeric_limits<double>::max();
-    closest_pair[0] = closest_pair[1] = 0;
-  }
-  const tagint *tag = atom->tag;
   const double *geom = geometry.data();
 
   for (int ii = 0; ii < inum; ii++) {
@@ -676,14 +668,8 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       const int j = jlist[jj] & NEIGHMASK;
       const double xj = x[j][0];
       const double dr = xi - xj, dz = yi - x[j][1];
-      const double rsq = dr * dr + dz * dz;
-      if (rsq >= cutsq_k) continue;
+      if (dr * dr + dz * dz >= cutsq_k) continue;
       const int is_contact = contact[itype][type[j]];
-      if (FORCES && is_contact && rsq < closest_sq) {
-        closest_sq = rsq;
-        closest_pair[0] = tag[i];
-        closest_pair[1] = tag[j];
-      }
       const double dvz = v[j][1] - vzi;
       interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true, geom[0], geom[1]);
 

@@ -49,16 +49,14 @@ class PairAxisph : public Pair {
   const double *viscous_heating() const { return avheat; }
   const double *sliding_heating() const { return slideheat; }
   const double *shepard_sum() const { return wsum; }
+  // Shepard sum W over the own body of owned atoms (shepard_sum adds the contact partners)
+  const double *body_shepard_sum() const { return wbody; }
 
   // largest conduction rate sum_j |a_ij| of an owned atom (dT_i/dt = sum_j a_ij (T_j - T_i))
   // and its tag, as of the last step the kernel sums were evaluated
   double conduction_rate() const { return rate_max; }
   tagint conduction_rate_atom() const { return rate_tag; }
 
-  // closest owned contact pair of different bodies in the last force pass: its
-  // squared distance (max double if none) and the two atom tags
-  double closest_contact_sq() const { return closest_sq; }
-  const tagint *closest_contact_pair() const { return closest_pair; }
   bigint conduction_rate_step() const { return rate_step; }
 
   // forms of the conduction sum (eq. 10) and of the momentum sum (eq. 9)
@@ -89,8 +87,6 @@ class PairAxisph : public Pair {
   bigint rate_step;        // step at which rate_max was last computed
   double rate_max;
   tagint rate_tag;
-  double closest_sq;
-  tagint closest_pair[2];
 
   int nmax;
   double *vol;      // particle area S = m / (rho r) in the (r, z) plane
