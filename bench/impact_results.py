@@ -67,8 +67,8 @@ def main() -> None:
         "the runs of `python bench/impact_ladder.py`; this page by `python bench/impact_results.py "
         f"--levels {' '.join(map(str, args.levels))} --nocond-levels "
         f"{' '.join(map(str, args.nocond_levels))}`. The paper shows its figures at level 8 and "
-        "calls level 7 converged; level 8 (an estimated "
-        "3 hours here, see the performance page) was not run. Definitions: "
+        "calls level 7 converged; level 8 (about 1.5 hours here by the estimate of the "
+        "performance page) was not run. Definitions: "
         "`python/axisph/impact.py`.",
         "",
         "| quantity | paper | " + " | ".join(name for name, _ in cols) + " |",
@@ -83,9 +83,10 @@ def main() -> None:
         "",
         "## Where we differ from the paper, and the likely causes",
         "",
-        "- **Resolution.** The ladder page shows the trends: the temperature at r* falls by "
-        "about 20-25 C a level up to level 6 and the particle keeps flattening, so even the "
-        "finest numbers here are not fully converged; the paper's level 8 was not run.",
+        "- **Resolution.** The ladder page shows the trends: the temperature at r* falls with "
+        "every level (by less from level 6 to 7 than before) and the particle keeps "
+        "flattening, so even the finest numbers here are not fully converged; the paper's "
+        "level 8 was not run.",
         "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
@@ -96,10 +97,10 @@ def main() -> None:
         "shows this at every setting)."
         % (100 * fine["viscous_heat_of_KE0"], finest,
            100 * (coarse or fine)["viscous_heat_of_KE0"]),
-        "- **Interface heating without conduction.** Without conduction the first particle "
-        "layers at the interface heat far above the paper's ~600 C (the heat of the viscosity "
-        "between approaching contact pairs and of the sliding work concentrates there); with "
-        "conduction this heat spreads into both bodies. The plate's surface layer heats by "
+        "- **Interface heating.** Without conduction the heat of the viscosity between "
+        "approaching contact pairs and of the sliding work stays in the first particle layers "
+        "at the interface; with conduction it spreads into both bodies. The plate's surface "
+        "layer heats by "
         "conduction from the hot Al (the exact contact temperature of Al at 200 C on Ti at 0 C "
         "is 151 K above the Ti) plus that interface heat, which is why the Ti heating is not "
         "'practically none' as in the paper; the bulk of the plate stays cold.",
@@ -111,8 +112,15 @@ def main() -> None:
         "- **Interface stress.** sig_zz at the interface oscillates in time and space (the paper "
         "reports the oscillations too), so the value at 10 ns (mean of the particles within "
         "1.5 spacings of the interface on the axis) scatters between levels.",
-        "- Energy (kinetic + internal) is conserved within 1 % of the impact energy and no Al "
-        "particle ends below the plate surface at any level.",
+        "- **Without conduction the interface layer runs away with resolution.** The first "
+        "particle layer of the Al heats ever more as the spacing falls (the hot layer is one or "
+        "a few spacings thick), and single plate particles next to it reach thousands of "
+        "kelvin while the 99th percentile of the plate heating stays near 65 K: the heat of "
+        "the viscosity and the sliding work has nowhere to go. The paper's ~600 C without "
+        "conduction lies between our level-6 and level-7 values.",
+        "- Energy (kinetic + internal) changes by %s of the impact energy over 40 ns in these "
+        "runs; no Al particle ends below the plate surface in any of them."
+        % ", ".join(f"{100 * d['energy_error_of_KE0']:+.2f} % ({name})" for name, d in cols),
         "",
         "## Figures (level %d)" % finest,
         "",
