@@ -239,7 +239,8 @@ def plot_growth(rows, l8):
     levels = [r["level"] for r in rows]
     axes[1].semilogy(levels, [r["wall"] for r in rows], "o-", label="measured")
     if l8:
-        axes[1].semilogy([8], [l8["estimated_wall"]], "s", label="level 8, estimated")
+        growth = float(np.mean([r["growth"] for r in rows if r["level"] >= 5]))
+        axes[1].semilogy([8], [growth * l8["estimated_wall"]], "s", label="level 8, estimated")
     axes[1].set_xlabel("level")
     axes[1].set_ylabel("wall time of the 40 ns run (s)")
     axes[1].legend(fontsize=8)
@@ -365,7 +366,8 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [
         "",
         "(From the ladder runs of `python bench/impact_ladder.py`, 2 ranks, earlier builds: "
-        "their times are as measured then.)",
+        "their times are as measured then; the level-7 run shared the machine with other jobs "
+        "for part of its 51 minutes, which raises its time per step.)",
         "",
         "![cost growth](figures/perf_cost_growth.png)",
         "",
