@@ -4,7 +4,7 @@ Runs examples/cold-spray-al-ti/run.py at one level for the artificial viscosity 
 (beta = 2 alpha), h / spacing, the interface conductivity rule and kappa1 halved, and
 writes docs/impact-sensitivity.md.
 
-    python bench/impact_sensitivity.py [--level 3] [--np 2]
+    python bench/impact_sensitivity.py [--level 3] [--np 2] [--only 1 2]
 """
 
 from __future__ import annotations
@@ -29,11 +29,22 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--level", type=int, default=3)
     parser.add_argument("--np", type=int, default=2)
+    parser.add_argument("--only", type=int, nargs="*",
+                        help="run only these cases (indices into the list); the others are "
+                             "taken from earlier runs where they exist")
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "impact-sensitivity.md")
     args = parser.parse_args()
     rows = []
-    for name, variables in CASES:
-        out = OUT / f"sensitivity-level{args.level}-{len(rows)}"
+    for index, (name, variables) in enumerate(CASES):
+        out = OUT / f"sensitivity-level{args.level}-{index}"
+        saved = out / "key_numbers.json"
+        if index == 0 and not saved.is_file():
+            # the reference is the ladder run of this level
+            saved = OUT / f"M2-level{args.level}" / "key_numbers.json"
+        if args.only is not None and index not in args.only:
+            rows.append((name, json.loads(saved.read_text()) if saved.is_file() else None,
+                         "" if saved.is_file() else "not run yet"))
+            continue
         cmd = [sys.executable, str(RUN), "--level", str(args.level), "--np", str(args.np),
                "--out", str(out)]
         for v in variables:
@@ -50,7 +61,8 @@ def main() -> None:
              "", "| variant | " + " | ".join(KEYS) + " |", "|" + "---|" * (len(KEYS) + 1)]
     for name, data, err in rows:
         if data is None:
-            lines.append(f"| {name} | stopped: {err.strip().splitlines()[-1] if err else ''} |")
+            last = err.strip().splitlines()[-1] if err.strip() else ""
+            lines.append(f"| {name} | {last if last == 'not run yet' else 'stopped: ' + last} |")
         else:
             lines.append(f"| {name} | " + " | ".join(f"{data[k]:.4g}" for k in KEYS) + " |")
     lines.append("")
