@@ -51,12 +51,16 @@ def main() -> None:
             cmd += ["--var", v]
         result = subprocess.run(cmd, capture_output=True, text=True)
         if result.returncode != 0:
-            rows.append((name, None, result.stdout[-300:] + result.stderr[-300:]))
+            text = result.stdout + result.stderr
+            errors = [line for line in text.splitlines() if "ERROR" in line]
+            rows.append((name, None, errors[0] if errors else text[-300:]))
             continue
         rows.append((name, json.loads((out / "key_numbers.json").read_text()), ""))
         print(name, {k: rows[-1][1][k] for k in KEYS}, flush=True)
     lines = ["# Sensitivity of the impact to the numerical parameters", "",
-             f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}` (case M2, "
+             f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}"
+             + (f" --only {' '.join(map(str, args.only))}" if args.only is not None else "")
+             + f"` (case M2, "
              f"level {args.level}; the issue asks for level 6, which costs 15 min a run here).",
              "", "| variant | " + " | ".join(KEYS) + " |", "|" + "---|" * (len(KEYS) + 1)]
     for name, data, err in rows:
