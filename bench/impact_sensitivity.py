@@ -15,14 +15,33 @@ import subprocess
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from axisph.dump import read_dump  # noqa: E402
+from axisph.impact import key_numbers, parse_log  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 RUN = ROOT / "examples" / "cold-spray-al-ti" / "run.py"
 OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
 CASES = [("reference", []), ("alpha = 0.5", ["alpha=0.5"]), ("alpha = 2", ["alpha=2.0"]),
          ("h = 1.6 spacings", ["hfac=1.6"]), ("h = 1.3 spacings", ["hfac=1.3"]),
          ("linear interface rule", ["rule=linear"]), ("kappa1 = 0.15", ["kappa1=0.15"])]
+# the quantities a run that stops after 20 ns still gives
+EARLY = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa")
 KEYS = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
         "splat_radius_40ns_um", "viscous_heat_of_KE0", "energy_error_of_KE0", "wall")
+
+
+def early_numbers(out: Path) -> dict:
+    """The key numbers at 10 and 20 ns of a run that stopped later, from its log and dump."""
+    log_file, dump_file = out / "log.txt", out / "impact.dump"
+    if not (log_file.is_file() and dump_file.is_file()):
+        return {}
+    log = parse_log(log_file.read_text())
+    frames = read_dump(dump_file)
+    if frames[-1].time < 20e-9:
+        return {}
+    numbers = key_numbers(frames, log).values
+    return {k: numbers[k] for k in EARLY}
 
 
 def main() -> None:
@@ -42,8 +61,15 @@ def main() -> None:
             # the reference is the ladder run of this level
             saved = OUT / f"M2-level{args.level}" / "key_numbers.json"
         if args.only is not None and index not in args.only:
-            rows.append((name, json.loads(saved.read_text()) if saved.is_file() else None,
-                         "" if saved.is_file() else "not run yet"))
+            if saved.is_file():
+                rows.append((name, json.loads(saved.read_text()), ""))
+            elif (out / "log.txt").is_file():
+                errors = [line for line in (out / "log.txt").read_text().splitlines()
+                          if "ERROR" in line]
+                rows.append((name, early_numbers(out) or None,
+                             errors[0] if errors else "not run yet"))
+            else:
+                rows.append((name, None, "not run yet"))
             continue
         cmd = [sys.executable, str(RUN), "--level", str(args.level), "--np", str(args.np),
                "--out", str(out)]
@@ -53,7 +79,9 @@ def main() -> None:
         if result.returncode != 0:
             text = result.stdout + result.stderr
             errors = [line for line in text.splitlines() if "ERROR" in line]
-            rows.append((name, None, errors[0] if errors else text[-300:]))
+            rows.append((name, early_numbers(out) or None,
+                         errors[0] if errors else text[-300:]))
+            print(name, rows[-1][2], rows[-1][1], flush=True)
             continue
         rows.append((name, json.loads((out / "key_numbers.json").read_text()), ""))
         print(name, {k: rows[-1][1][k] for k in KEYS}, flush=True)
@@ -68,8 +96,15 @@ def main() -> None:
             last = err.strip().splitlines()[-1] if err.strip() else ""
             lines.append(f"| {name} | {last if last == 'not run yet' else 'stopped: ' + last} |")
         else:
-            lines.append(f"| {name} | " + " | ".join(f"{data[k]:.4g}" for k in KEYS) + " |")
+            lines.append(f"| {name} | " + " | ".join(
+                f"{data[k]:.4g}" if k in data else "stopped" for k in KEYS) + " |")
     lines.append("")
+    stopped = [(name, err) for name, _, err in rows if err and err != "not run yet"]
+    for name, err in stopped:
+        lines.append(f"{name} stopped before 40 ns: `{err.strip().splitlines()[-1]}`; its values "
+                     "at 10 and 20 ns are from its dump.")
+    if stopped:
+        lines.append("")
     args.doc.write_text("\n".join(lines))
     print(f"wrote {args.doc}")
 

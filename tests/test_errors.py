@@ -149,6 +149,10 @@ CASES.update({
                              "no time step limit applies (no mechanics, no conduction)"),
     "negative artstress": (mech(pair="pair_style axisph artstress -1 4\n"),
                            "artstress needs eps >= 0 and n > 0, got -1 4"),
+    "zero correction limit": (mech(pair="pair_style axisph correction 0\n"),
+                              "correction needs 0 < qmin <= 1, got 0"),
+    "correction limit above 1": (mech(pair="pair_style axisph correction 1.5\n"),
+                                 "correction needs 0 < qmin <= 1, got 1.5"),
     "embed below one half": (mech(fix="fix sph all axisph axisymmetric 0.4e-6 embed 0.4\n"),
                              "embed must be in (0.5,1], got 0.4"),
     "atom leaves the box": (mech(extra="\nvelocity all set 2000 0 0 units box\nrun 400")

@@ -161,6 +161,40 @@ def test_uniform_compression_next_to_axis(tmp_path: Path, form: str, tol: float)
     assert np.max(np.abs(f["f_sph[7]"][inner])) < tol * pressure
 
 
+FILAMENT = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.4e-6 origin 0.5 0.5 0.0
+region box block 0 20 0 40 -0.5 0.5
+create_box 1 box
+region line block 10 11 0 40 -0.5 0.5
+create_atoms 1 region line
+neighbor 0.08e-6 bin
+fix sph all axisph planar 0.4e-6 dtmax 1e-13
+pair_style axisph {correction}
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9
+variable vz atom 1e7*(y-8e-6)
+velocity all set 0 v_vz 0 units box
+dump d all custom 1 line.dump id y d_rho
+dump_modify d format float %.15g
+run 1
+"""
+
+
+@pytest.mark.parametrize("correction", ["", "correction 0.2", "correction 1e-12"])
+def test_filament_stretch_rate_is_exact(tmp_path: Path, correction: str) -> None:
+    # a single row of particles stretched along itself, v_z = a z: its moment matrix has
+    # no transverse part, and the bounded correction still gives eps_zz = a exactly
+    result = run_text(FILAMENT.format(correction=correction), tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    f = read_dump(tmp_path / "line.dump")[-1]
+    assert len(f["id"]) == 40
+    rate = (1.0 - f["d_rho"] / 2700.0) / 1e-13
+    assert np.max(np.abs(rate / 1e7 - 1.0)) < 1e-6
+
+
 ROTATION = """
 units si
 dimension 2

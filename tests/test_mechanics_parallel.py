@@ -56,6 +56,7 @@ variable dx index 0.5e-6
 variable kappa1 index 0.3
 variable alpha index 1.0
 variable artstress index 0.0
+variable qmin index 0.0025
 variable temp index 293.15
 variable strength index "johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0"
 """

@@ -113,9 +113,9 @@ def main() -> None:
                      dump="impact.dump")
     variables.update(dict(item.split("=", 1) for item in args.var))
     result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
+    (out / "log.txt").write_text(result.output)
     if result.returncode != 0 or result.error:
         raise SystemExit(f"the impact run failed:\n{result.output[-3000:]}")
-    (out / "log.txt").write_text(result.output)
     log = parse_log(result.output)
     frames = read_dump(out / "impact.dump")
     numbers = key_numbers(frames, log)

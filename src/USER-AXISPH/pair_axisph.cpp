@@ -33,7 +33,10 @@ static constexpr double DEFAULT_AV_ALPHA = 1.0;
 static constexpr double DEFAULT_AV_BETA = 2.0;
 static constexpr double DEFAULT_AV_EPS = 0.01;
 static constexpr int NSUM = 9;    // columns of msum
+static constexpr int NACC = 9;    // columns of wacc
 static constexpr double DEFAULT_ART_N = 4.0;
+// smallest eigenvalue ratio of the moment matrix the gradient correction keeps
+static constexpr double DEFAULT_QMIN = 0.0025;
 // cached per listed pair: w, (dw/dr)/r of the pair and of the mirror image
 static constexpr int NGEOM = 4;
 
@@ -41,7 +44,7 @@ static constexpr int NGEOM = 4;
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
-    vol(nullptr), wsum(nullptr), wbody(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
+    vol(nullptr), wsum(nullptr), wbody(nullptr), wacc(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
     csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
@@ -65,6 +68,8 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   art_eps = 0.0;
   art_n = DEFAULT_ART_N;
   art_wref = 1.0;
+  corr_qmin = DEFAULT_QMIN;
+  any_contact = 0;
   axisym = 1;
   static_positions = 0;
   weights_step = -1;
@@ -94,6 +99,7 @@ void PairAxisph::destroy_work_arrays()
   memory->destroy(vol);
   memory->destroy(wsum);
   memory->destroy(wbody);
+  memory->destroy(wacc);
   memory->destroy(qdot);
   memory->destroy(qrate);
   memory->destroy(dtemp);
@@ -184,6 +190,12 @@ void PairAxisph::settings(int narg, char **arg)
         error->all(FLERR, "Pair style axisph: artstress needs eps >= 0 and n > 0, got {} {}",
                    art_eps, art_n);
       iarg += 3;
+    } else if (key == "correction") {
+      corr_qmin = value(1);
+      if (corr_qmin <= 0.0 || corr_qmin > 1.0)
+        error->all(FLERR, "Pair style axisph: correction needs 0 < qmin <= 1, got {}",
+                   corr_qmin);
+      iarg += 2;
     } else if (key == "interface") {
       default_rule = parse_interface_rule(lmp, word(1));
       iarg += 2;
@@ -281,6 +293,7 @@ void PairAxisph::init_style()
   for (const auto &ifix : modify->get_fix_list())
     if (ifix->time_integrate && ifix != fix) static_positions = 0;
   weights_step = -1;
+  any_contact = 0;    // set by init_one
 
   if (neighbor->skin > kernel.cut)
     error->warning(FLERR,
@@ -300,6 +313,7 @@ double PairAxisph::init_one(int i, int j)
     linear[i][j] = (default_rule == InterfaceRule::LINEAR);
   }
   contact[j][i] = contact[i][j];
+  if (contact[i][j]) any_contact = 1;
   linear[j][i] = linear[i][j];
 
   const double li = mat[i].conduction.lambda, lj = mat[j].conduction.lambda;
@@ -317,6 +331,7 @@ void PairAxisph::grow_work_arrays()
   memory->create(vol, nmax, "pair:vol");
   memory->create(wsum, nmax, "pair:wsum");
   memory->create(wbody, nmax, "pair:wbody");
+  memory->create(wacc, nmax, NACC, "pair:wacc");
   memory->create(qdot, nmax, "pair:qdot");
   memory->create(qrate, nmax, "pair:qrate");
   memory->create(dtemp, nmax, "pair:dtemp");
@@ -402,7 +417,7 @@ inline void stress_dot(const double *sig, double gr, double gz, double &out_r, d
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   areas, pressures and sound speeds of owned and ghost atoms; clear the sums
+   areas, pressures and sound speeds of owned and ghost atoms
 ------------------------------------------------------------------------- */
 
 void PairAxisph::update_pressure()
@@ -419,7 +434,6 @@ void PairAxisph::update_pressure()
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
     press[i] = m.pressure(rho[i], temp[i]);
     csound[i] = m.sound_speed(rho[i]);
-    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
   }
   if (art_eps > 0.0) artificial_stress();
 }
@@ -460,19 +474,39 @@ void PairAxisph::compute_kinematics()
 {
   update_pressure();
 
-  const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
-  if (form == 0) mechanics_pairs<0, 0, 0>();
-  else if (form == 1) mechanics_pairs<0, 1, 0>();
-  else if (form == 2) mechanics_pairs<1, 0, 0>();
-  else mechanics_pairs<1, 1, 0>();
-
-  if (force->newton_pair) communicate(msum[0], true, NSUM);
-
-  double **x = atom->x;
-  double **v = atom->v;
+  // the raw velocity gradients of the own body from compute_weights, corrected by L
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const bool conserve = (momentum_form == CONSERVATIVE);
+  if (conserve) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      double *g = msum[i];
+      const double *l = lmat[i];
+      const double zz = l[2] * g[2] + l[1] * g[0], rr = l[0] * g[1] + l[2] * g[3];
+      const double zr = l[0] * g[2] + l[2] * g[0], rz = l[2] * g[1] + l[1] * g[3];
+      g[0] = zz;
+      g[1] = rr;
+      g[2] = zr;
+      g[3] = rz;
+    }
+  }
+
+  // contact pairs: ghost sums restart from zero, so that the reverse communication
+  // adds only the contact terms
+  if (any_contact) {
+    const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+    for (int i = nlocal; i < nall; i++) msum[i][0] = msum[i][1] = msum[i][2] = msum[i][3] = 0.0;
+    const int form = 2 * axisym + conserve;
+    if (form == 0) mechanics_pairs<0, 0, 0>();
+    else if (form == 1) mechanics_pairs<0, 1, 0>();
+    else if (form == 2) mechanics_pairs<1, 0, 0>();
+    else mechanics_pairs<1, 1, 0>();
+    if (force->newton_pair) communicate(msum[0], true, NSUM);
+  }
+
+  double **x = atom->x;
+  double **v = atom->v;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double *sum = msum[i];
@@ -493,6 +527,9 @@ void PairAxisph::compute_kinematics()
 void PairAxisph::compute_forces()
 {
   update_pressure();
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NSUM; k++) msum[i][k] = 0.0;
 
   const int form = 2 * axisym + (momentum_form == CONSERVATIVE);
   if (form == 0) mechanics_pairs<0, 0, 1>();
@@ -616,7 +653,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     const bool own_b = both && (newton_pair || b < nlocal);
     double *suma = msum[a];
     double *sumb = msum[b];
-    if (!FORCES) {
+    if constexpr (!FORCES) {
       suma[0] += vol[b] * kvz * gaz;
       suma[1] += vol[b] * kvr * gar;
       suma[2] += vol[b] * kvz * gar;
@@ -647,8 +684,25 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     }
   };
 
-  const double *geom = geometry.data();
+  // the kinematics of pairs of one body come with the kernel sums (compute_weights):
+  // only the contact pairs are left, with kernel values from compute_weights
+  if constexpr (!FORCES) {
+    for (const ContactPair &c : contact_pairs) {
+      const int i = c.i, j = c.j;
+      const double *geom = geometry.data() + NGEOM * c.pair;
+      const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
+      const double dvz = v[j][1] - v[i][1];
+      interact(i, j, 0, dr, dz, v[j][0] - v[i][0], dvz, 1, true, geom[0], geom[1]);
+      if (AXISYM && geom[2] > 0.0) {
+        const double sx = x[i][0] + x[j][0], mvr = -v[j][0] - v[i][0];
+        interact(i, j, 1, sx, dz, mvr, dvz, 1, false, geom[2], geom[3]);
+        if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 1, false, geom[2], geom[3]);
+      }
+    }
+    return;
+  }
 
+  const double *geom = geometry.data();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -749,6 +803,7 @@ bool PairAxisph::weights_current() const
 void PairAxisph::compute_weights()
 {
   double **x = atom->x;
+  double **v = atom->v;
   const int *type = atom->type;
   const double *rmass = atom->rmass;
   const double *rho = fix->density();
@@ -758,18 +813,33 @@ void PairAxisph::compute_weights()
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
 
   const bool moments = mech_flag && momentum_form == CONSERVATIVE;
+  const bool kinematics = mech_flag;
+  // the sums of an atom side by side, so that a pair updates one row of its partner:
+  // W~, W, M (rr, zz, rz), the raw velocity gradient (4)
   for (int i = 0; i < nall; i++) {
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
-    wsum[i] = wbody[i] = 0.0;
-    if (moments) lmat[i][0] = lmat[i][1] = lmat[i][2] = 0.0;
+    for (int k = 0; k < NACC; k++) wacc[i][k] = 0.0;
   }
+  contact_pairs.clear();
 
   // moment matrix M_a = sum_b S_b (-dw/dr / r) (r_a - r_b) (x) (r_a - r_b) of the own body
   auto moment = [&](int a, double sb, double fdr, double dr, double dz) {
     const double c = -sb * fdr;
-    lmat[a][0] += c * dr * dr;
-    lmat[a][1] += c * dz * dz;
-    lmat[a][2] += c * dr * dz;
+    double *m = wacc[a] + 2;
+    m[0] += c * dr * dr;
+    m[1] += c * dz * dz;
+    m[2] += c * dr * dz;
+  };
+  // raw velocity gradient sum_b S_b (v_b - v_a) (x) grad_a w of the own body, as
+  // (dvz/dz, dvr/dr, dvz/dr, dvr/dz); compute_kinematics applies L_a
+  auto gradient = [&](int a, double sb, double fdr, double dr, double dz, double dvr,
+                      double dvz) {
+    double *g = wacc[a] + 5;
+    const double wr = sb * fdr * dr, wz = sb * fdr * dz;
+    g[0] += dvz * wz;
+    g[1] += dvr * wr;
+    g[2] += dvz * wr;
+    g[3] += dvr * wz;
   };
 
   const int inum = list->inum;
@@ -783,23 +853,26 @@ void PairAxisph::compute_weights()
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
   geometry.resize(NGEOM * npairs);
   double *geom = geometry.data();
+  bigint pair = 0;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *contact_i = contact[type[i]];
     const double xi = x[i][0], yi = x[i][1];
+    const double vri = v[i][0], vzi = v[i][1];
     double wi = w0 * vol[i];
     if (axisym && 2.0 * xi < cut) {
       double ws, fdrs;
       kernel.eval(2.0 * xi, ws, fdrs);
       wi += ws * vol[i];
       if (moments) moment(i, vol[i], fdrs, 2.0 * xi, 0.0);
+      if (kinematics) gradient(i, vol[i], fdrs, 2.0 * xi, 0.0, -2.0 * vri, 0.0);
     }
     double wbi = wi;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
+    for (int jj = 0; jj < jnum; jj++, geom += NGEOM, pair++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
@@ -808,13 +881,22 @@ void PairAxisph::compute_weights()
       if (rsq >= cutsq_k) continue;
       const bool jown = newton_pair || j < nlocal;
       const bool same = !contact_i[type[j]];
+      const double dvr = v[j][0] - vri, dvz = v[j][1] - vzi;
       double w, fdr;
       kernel.eval(sqrt(rsq), w, fdr);
       geom[0] = w;
       geom[1] = fdr;
-      if (moments && same) {
-        moment(i, vol[j], fdr, delx, dely);
-        if (jown) moment(j, vol[i], fdr, delx, dely);
+      if (same) {
+        if (moments) {
+          moment(i, vol[j], fdr, delx, dely);
+          if (jown) moment(j, vol[i], fdr, delx, dely);
+        }
+        if (kinematics) {
+          gradient(i, vol[j], fdr, delx, dely, dvr, dvz);
+          if (jown) gradient(j, vol[i], fdr, delx, dely, dvr, dvz);
+        }
+      } else if (mech_flag) {
+        contact_pairs.push_back({i, j, pair});
       }
       if (axisym) {
         const double sx = xi + x[j][0];
@@ -825,49 +907,81 @@ void PairAxisph::compute_weights()
           geom[2] = wm;
           geom[3] = fdrm;
           w += wm;
-          if (moments && same) {
-            moment(i, vol[j], fdrm, sx, dely);
-            if (jown) moment(j, vol[i], fdrm, sx, -dely);
+          if (same) {
+            const double mvr = -v[j][0] - vri;
+            if (moments) {
+              moment(i, vol[j], fdrm, sx, dely);
+              if (jown) moment(j, vol[i], fdrm, sx, -dely);
+            }
+            if (kinematics) {
+              gradient(i, vol[j], fdrm, sx, dely, mvr, dvz);
+              if (jown) gradient(j, vol[i], fdrm, sx, -dely, mvr, -dvz);
+            }
           }
         }
       }
       wi += w * vol[j];
-      if (jown) wsum[j] += w * vol[i];
+      if (jown) wacc[j][0] += w * vol[i];
       if (same) {
         wbi += w * vol[j];
-        if (jown) wbody[j] += w * vol[i];
+        if (jown) wacc[j][1] += w * vol[i];
       }
     }
-    wsum[i] += wi;
-    wbody[i] += wbi;
+    wacc[i][0] += wi;
+    wacc[i][1] += wbi;
   }
 
-  if (newton_pair) {
-    communicate(wsum, true);
-    communicate(wbody, true);
-    if (moments) communicate(lmat[0], true, 3);
+  if (newton_pair) communicate(wacc[0], true, NACC);
+  for (int i = 0; i < nlocal; i++) {
+    const double *acc = wacc[i];
+    wsum[i] = acc[0];
+    wbody[i] = acc[1];
+    if (moments)
+      for (int k = 0; k < 3; k++) lmat[i][k] = acc[2 + k];
+    if (kinematics)
+      for (int k = 0; k < 4; k++) msum[i][k] = acc[5 + k];
   }
   communicate(wsum, false);
   if (moments) {
-    // L = M^-1, the kernel gradient correction; a degenerate M (too few neighbours)
-    // falls back to the Shepard-like scalar 2 / trace M
-    for (int ii = 0; ii < inum; ii++) {
-      double *l = lmat[ilist[ii]];
-      const double det = l[0] * l[1] - l[2] * l[2];
-      const double trace = l[0] + l[1];
-      if (trace > 0.0 && det > 0.01 * 0.25 * trace * trace) {
-        const double mrr = l[0];
-        l[0] = l[1] / det;
-        l[1] = mrr / det;
-        l[2] = -l[2] / det;
-      } else {
-        l[0] = l[1] = (trace > 0.0) ? 2.0 / trace : 1.0;
-        l[2] = 0.0;
-      }
-    }
+    for (int ii = 0; ii < inum; ii++) invert_moments(lmat[ilist[ii]]);
     communicate(lmat[0], false, 3);
   }
   weights_step = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   L = M^-1 in place, the kernel gradient correction from the moment matrix
+   M = (rr, zz, rz); where its eigenvalues lam_min < qmin lam_max (a filament
+   of one or two rows, an isolated particle) lam_min is raised to qmin lam_max,
+   which bounds the correction without changing its principal directions
+------------------------------------------------------------------------- */
+
+void PairAxisph::invert_moments(double *l) const
+{
+  const double mean = 0.5 * (l[0] + l[1]), half = 0.5 * (l[0] - l[1]);
+  const double rad = sqrt(half * half + l[2] * l[2]);
+  const double big = mean + rad;
+  if (!(big > 0.0)) {
+    l[0] = l[1] = 1.0;
+    l[2] = 0.0;
+    return;
+  }
+  if (mean - rad >= corr_qmin * big) {
+    const double det = l[0] * l[1] - l[2] * l[2];
+    const double mrr = l[0];
+    l[0] = l[1] / det;
+    l[1] = mrr / det;
+    l[2] = -l[2] / det;
+    return;
+  }
+  // the inverse has eigenvalues 1 / big and 1 / (qmin big) along the same directions:
+  // L = n1 n1 / big + n2 n2 / (qmin big) with n1 n1 = (I + R) / 2, n2 n2 = (I - R) / 2
+  const double cos2 = (rad > 0.0) ? half / rad : 1.0;
+  const double sin2 = (rad > 0.0) ? l[2] / rad : 0.0;
+  const double inv1 = 1.0 / big, inv2 = 1.0 / (corr_qmin * big);
+  l[0] = 0.5 * ((1.0 + cos2) * inv1 + (1.0 - cos2) * inv2);
+  l[1] = 0.5 * ((1.0 - cos2) * inv1 + (1.0 + cos2) * inv2);
+  l[2] = 0.5 * sin2 * (inv1 - inv2);
 }
 
 /* ----------------------------------------------------------------------
@@ -1124,7 +1238,7 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairAxisph::memory_usage()
 {
-  const double per_atom = 6.0 + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 : 0.0);
+  const double per_atom = 6.0 + NACC + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 : 0.0);
   return (per_atom * nmax + (double) stencil.capacity() + (double) geometry.capacity()) *
-      sizeof(double);
+      sizeof(double) + (double) contact_pairs.capacity() * sizeof(ContactPair);
 }

@@ -81,6 +81,7 @@ class PairAxisph : public Pair {
   double av_alpha, av_beta, av_eps;    // artificial viscosity of eq. 10
   double art_eps, art_n;    // artificial stress factor and exponent (0: none)
   double art_wref;          // kernel value at one spacing, the scale of f = w / w(dx)
+  double corr_qmin;         // smallest eigenvalue ratio of M kept by the gradient correction
   int axisym;
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
   bigint weights_step;     // step at which the kernel sums were last computed
@@ -92,6 +93,7 @@ class PairAxisph : public Pair {
   double *vol;      // particle area S = m / (rho r) in the (r, z) plane
   double *wsum;     // Shepard sum over own body and every contact partner (eqs. 8, 16)
   double *wbody;    // Shepard sum W over the own body
+  double **wacc;    // the sums of compute_weights of owned and ghost atoms, one row each
   double *qdot;     // conduction sum of eq. 10
   double *qrate;    // sum of the absolute conduction weights of an atom
   double *dtemp;    // dT/dt of owned atoms
@@ -105,6 +107,13 @@ class PairAxisph : public Pair {
   double **rart;    // artificial stress (zz, rr, zr) of owned and ghost atoms
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
   std::vector<double> geometry;   // kernel of each listed pair and its mirror, see compute_weights
+  // pairs of different bodies in the neighbour list, with their index into geometry
+  struct ContactPair {
+    int i, j;
+    bigint pair;
+  };
+  std::vector<ContactPair> contact_pairs;
+  int any_contact;    // 1 if some pair of types is in contact (two or more bodies)
   double *comm_array;    // array moved by the next forward or reverse communication
   int comm_stride;       // its values per atom
 
@@ -113,6 +122,7 @@ class PairAxisph : public Pair {
   void destroy_work_arrays();
   bool weights_current() const;
   void compute_weights();
+  void invert_moments(double *l) const;
   template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
   void apply_stencil();
   void finish_heat(bool with_rate = true);
