@@ -140,20 +140,23 @@ def main() -> None:
                   "Energy error: change of kinetic + internal energy over 40 ns relative to the "
                   "initial kinetic energy; viscous share: heat from the artificial viscosity over "
                   "the initial kinetic energy.", "",
-                  "| spacing (um) | kappa1 | alpha | energy error | viscous share | final height "
-                  "(um) | splat radius (um) | loop (s), 2 ranks |", "|---|---|---|---|---|---|---|---|"]
+                  "qmin: the conditioning limit of the gradient correction (`pair_style axisph "
+                  "correction`, default 0.0025).", "",
+                  "| spacing (um) | kappa1 | alpha | qmin | energy error | viscous share | final "
+                  "height (um) | splat radius (um) | loop (s), 2 ranks |",
+                  "|---|---|---|---|---|---|---|---|---|"]
         spacings = [1.0e-6, 0.5e-6, 0.25e-6] + ([0.1e-6] if args.fine else [])
-        runs = [(dx, 0.3, 1.0) for dx in spacings]
-        runs += [(0.5e-6, k, 1.0) for k in (0.1, 0.15, 0.2, 0.4, 0.45, 0.5)]
-        runs += [(0.5e-6, 0.3, a) for a in (0.5, 2.0)]
-        for dx, kappa1, alpha in runs:
-            r = sphere(work, dx=dx, kappa1=kappa1, alpha=alpha)
+        runs = [(dx, 0.3, 1.0, q) for q in (0.0025, 0.2) for dx in spacings]
+        runs += [(0.5e-6, k, 1.0, 0.0025) for k in (0.1, 0.15, 0.2, 0.4, 0.45, 0.5)]
+        runs += [(0.5e-6, 0.3, a, 0.0025) for a in (0.5, 2.0)]
+        for dx, kappa1, alpha, qmin in runs:
+            r = sphere(work, dx=dx, kappa1=kappa1, alpha=alpha, qmin=qmin)
+            head = f"| {dx * 1e6:g} | {kappa1} | {alpha} | {qmin:g} |"
             if not r["stable"]:
                 msg = r["error"].split("Fix axisph:")[-1].split("(src/")[0].strip()
-                lines.append(f"| {dx * 1e6:g} | {kappa1} | {alpha} | unstable: {msg} | | | | "
-                             f"{r['time']:.1f} |")
+                lines.append(f"{head} unstable: {msg} | | | | {r['time']:.1f} |")
             else:
-                lines.append(f"| {dx * 1e6:g} | {kappa1} | {alpha} | {r['energy_error']:+.4f} | "
+                lines.append(f"{head} {r['energy_error']:+.4f} | "
                              f"{r['viscous_share']:.4f} | {r['height'] * 1e6:.3f} | "
                              f"{r['radius'] * 1e6:.3f} | {r['time']:.1f} |")
             print(lines[-1], flush=True)

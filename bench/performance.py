@@ -117,6 +117,13 @@ timestep 5e-12
 run 0
 run {steps}
 """
+# smd/tlsph in 2d stops with "Atoms have moved too far apart" as soon as any particle
+# moves on this lattice (the MACHDYN strip example scaled to it runs only at rest), so it
+# runs the lattice at rest: its cost per step does not depend on the motion
+SMD_REST = SMD.replace(PERTURB, "\ngroup tlsph type 1\n")
+TLSPH = ("pair_style smd/tlsph\n"
+         "pair_coeff 1 1 *COMMON 2700 73e9 0.33 1.0 0.0 10.0 880 "
+         "*STRENGTH_LINEAR_PLASTIC 148.4e6 0 *EOS_LINEAR *END")
 ULSPH = ("pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT *GRADIENT_CORRECTION\n"
          "pair_coeff 1 1 *COMMON 2700 5200 1.0 880 0 *EOS_LINEAR "
          "*STRENGTH_LINEAR_PLASTIC 24.8e9 148.4e6 0 *END")
@@ -152,6 +159,9 @@ def lattice_table(n: int, steps: int, repeat: int, work: Path):
         ("axisph full (Johnson-Cook + conduction)", AXISPH_MECH.format(n=n, steps=steps, cond=209)),
         ("smd/ulsph (MACHDYN, linear plastic)",
          SMD.format(n=n, steps=steps, style=ULSPH, integrate="smd/integrate_ulsph")),
+        ("smd/tlsph (MACHDYN, linear plastic, lattice at rest)",
+         SMD_REST.format(n=n, steps=max(steps // 5, 10), style=TLSPH,
+                         integrate="smd/integrate_tlsph")),
     ]
     rows = []
     for name, text in cases:
@@ -278,9 +288,10 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [
         "",
         "MACHDYN runs with newton off (its requirement); its kernel diameter is set so that "
-        "the neighbour count per atom is the same as ours. smd/tlsph is not in the table: on "
-        "this lattice it stops in its first step with 'Atoms have moved too far apart' and we "
-        "did not find the setting that avoids it.",
+        "the neighbour count per atom is the same as ours. smd/tlsph runs the lattice at rest: "
+        "with any initial velocity it stops in its first steps with 'Atoms have moved too far "
+        "apart' (also the MACHDYN strip-pull example scaled to this lattice), and its cost per "
+        "step does not depend on the motion; it runs a fifth of the steps of the others.",
         "",
         f"## Cold-spray impact, level {args.level} (full physics with contact, 2 ns after "
         "contact)",

@@ -34,6 +34,9 @@ static constexpr double DEFAULT_AV_BETA = 2.0;
 static constexpr double DEFAULT_AV_EPS = 0.01;
 static constexpr int NSUM = 9;    // columns of msum
 static constexpr int NACC = 9;    // columns of wacc
+// columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
+// conservative form), the gradient correction, sound speed, density, area, radius
+enum { PD_SIG = 0, PD_L = 3, PD_C = 6, PD_RHO = 7, PD_VOL = 8, PD_R = 9, NPD = 10 };
 static constexpr double DEFAULT_ART_N = 4.0;
 // smallest eigenvalue ratio of the moment matrix the gradient correction keeps
 static constexpr double DEFAULT_QMIN = 0.0025;
@@ -45,7 +48,7 @@ static constexpr int NGEOM = 4;
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
     vol(nullptr), wsum(nullptr), wbody(nullptr), wacc(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), comm_array(nullptr), comm_stride(1)
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), pairdata(nullptr), comm_array(nullptr), comm_stride(1)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -100,6 +103,7 @@ void PairAxisph::destroy_work_arrays()
   memory->destroy(wsum);
   memory->destroy(wbody);
   memory->destroy(wacc);
+  memory->destroy(pairdata);
   memory->destroy(qdot);
   memory->destroy(qrate);
   memory->destroy(dtemp);
@@ -344,6 +348,7 @@ void PairAxisph::grow_work_arrays()
     memory->create(slideheat, nmax, "pair:slideheat");
     memory->create(lmat, nmax, 3, "pair:lmat");
     memory->create(rart, nmax, 3, "pair:rart");
+    memory->create(pairdata, nmax, NPD, "pair:pairdata");
   }
   weights_step = -1;
 }
@@ -429,11 +434,29 @@ void PairAxisph::update_pressure()
   const double *rho = fix->density();
   const double *temp = fix->temperature();
 
+  const double *szz = fix->stress_zz();
+  const double *srr = fix->stress_rr();
+  const double *szr = fix->stress_zr();
+  const bool conserve = (momentum_form == CONSERVATIVE);
+  const bool weighted = conserve && axisym;
   for (int i = 0; i < nall; i++) {
     const Material &m = mat[type[i]];
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
     press[i] = m.pressure(rho[i], temp[i]);
     csound[i] = m.sound_speed(rho[i]);
+
+    double *row = pairdata[i];
+    const double rw = weighted ? x[i][0] : 1.0;
+    row[PD_SIG] = rw * (szz[i] - press[i]);
+    row[PD_SIG + 1] = rw * (srr[i] - press[i]);
+    row[PD_SIG + 2] = rw * szr[i];
+    row[PD_L] = conserve ? lmat[i][0] : 1.0;
+    row[PD_L + 1] = conserve ? lmat[i][1] : 1.0;
+    row[PD_L + 2] = conserve ? lmat[i][2] : 0.0;
+    row[PD_C] = csound[i];
+    row[PD_RHO] = rho[i];
+    row[PD_VOL] = vol[i];
+    row[PD_R] = x[i][0];
   }
   if (art_eps > 0.0) artificial_stress();
 }
@@ -559,10 +582,6 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   double **x = atom->x;
   double **v = atom->v;
   const int *type = atom->type;
-  const double *rho = fix->density();
-  const double *szz = fix->stress_zz();
-  const double *srr = fix->stress_rr();
-  const double *szr = fix->stress_zr();
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
@@ -574,64 +593,64 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   int **firstneigh = list->firstneigh;
 
   // one side of an interaction: atom a with atom b or b's mirror image (image = 1) at
-  // r_a - r_b = (dr, dz), v_b - v_a = (dvr, dvz); forces and heat go to a with weight sa
-  // (sign -1: the reaction of a direct pair), kinematics with a's own gradient
-  struct Side {
-    double sig[3];    // stress of b as a sees it (sig_zz, sig_rr, sig_zr)
-    double r;         // radial weight of b (CONSERVE)
-  };
-  auto corrected = [&](int a, int image, double wr, double wz, double &gr, double &gz) {
+  // r_a - r_b = (dr, dz), v_b - v_a = (dvr, dvz), from the rows of pairdata
+  auto corrected = [&](const double *row, int image, double wr, double wz, double &gr,
+                       double &gz) {
     if (!CONSERVE) {
       gr = wr;
       gz = wz;
       return;
     }
-    const double *l = lmat[a];
+    const double *l = row + PD_L;
     const double lrz = image ? -l[2] : l[2];
     gr = l[0] * wr + lrz * wz;
     gz = lrz * wr + l[1] * wz;
   };
-  auto stress_of = [&](int b, int image) {
-    Side side;
-    const double p = press[b];
-    side.sig[0] = szz[b] - p;
-    side.sig[1] = srr[b] - p;
-    side.sig[2] = image ? -szr[b] : szr[b];
-    side.r = (CONSERVE && AXISYM) ? (image ? -x[b][0] : x[b][0]) : 1.0;
-    return side;
+  // the (r-weighted) stress of b as a sees it: a mirror image has the reflected shear
+  // stress and, in the r-weighted form, the radius -r_b
+  auto stress_of = [&](const double *row, int image, double *sig) {
+    const double flip = (image && CONSERVE && AXISYM) ? -1.0 : 1.0;
+    sig[0] = flip * row[PD_SIG];
+    sig[1] = flip * row[PD_SIG + 1];
+    sig[2] = (image ? -flip : flip) * row[PD_SIG + 2];
   };
 
   // the interaction of a with b (or b's image), to both if both; a contact pair that
   // does not push the bodies apart does not interact (eq. 15)
   auto interact = [&](int a, int b, int image, double dr, double dz, double dvr, double dvz,
                       int is_contact, bool both, double w, double fdr) {
+    const double *pa = pairdata[a], *pb = pairdata[b];
     const double wr = fdr * dr, wz = fdr * dz;
     double gar, gaz, gbr, gbz;
-    corrected(a, 0, wr, wz, gar, gaz);
-    corrected(b, image, wr, wz, gbr, gbz);
+    corrected(pa, 0, wr, wz, gar, gaz);
+    corrected(pb, image, wr, wz, gbr, gbz);
 
     const bool need_force = FORCES || is_contact;
     double fr = 0.0, fz = 0.0, heat = 0.0;
     if (need_force) {
-      const Side sa = stress_of(a, 0), sb = stress_of(b, image);
+      double siga[3], sigb[3];
+      stress_of(pa, 0, siga);
+      stress_of(pb, image, sigb);
       double ar, az, br, bz;
-      stress_dot(sa.sig, gar, gaz, ar, az);
-      stress_dot(sb.sig, gbr, gbz, br, bz);
-      const double rbar = (CONSERVE && AXISYM) ? 0.5 * (x[a][0] + x[b][0]) : 1.0;
-      const double pi = rbar * viscosity(dr, dz, dvr, dvz, 0.5 * (csound[a] + csound[b]),
-                                         0.5 * (rho[a] + rho[b]));
+      stress_dot(siga, gar, gaz, ar, az);
+      stress_dot(sigb, gbr, gbz, br, bz);
+      const double rbar = (CONSERVE && AXISYM) ? 0.5 * (pa[PD_R] + pb[PD_R]) : 1.0;
+      const double pi = rbar * viscosity(dr, dz, dvr, dvz, 0.5 * (pa[PD_C] + pb[PD_C]),
+                                         0.5 * (pa[PD_RHO] + pb[PD_RHO]));
       const double mgr = 0.5 * (gar + gbr), mgz = 0.5 * (gaz + gbz);
-      fr = sa.r * ar + sb.r * br + pi * mgr;
-      fz = sa.r * az + sb.r * bz + pi * mgz;
+      fr = ar + br + pi * mgr;
+      fz = az + bz + pi * mgz;
       heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
       if (art_eps > 0.0 && !is_contact) {
         // repulsion of tensile pairs, f^n (R_a + R_b); its work is heat, like the viscosity's
         const double fn = pow(w / art_wref, art_n);
-        const double rb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
+        const double ra = (CONSERVE && AXISYM) ? pa[PD_R] : 1.0;
+        const double rb = (CONSERVE && AXISYM) ? (image ? -pb[PD_R] : pb[PD_R]) : 1.0;
+        const double artb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
         double cr, cz, dr2, dz2;
         stress_dot(rart[a], gar, gaz, cr, cz);
-        stress_dot(rb, gbr, gbz, dr2, dz2);
-        const double tr = fn * (sa.r * cr + sb.r * dr2), tz = fn * (sa.r * cz + sb.r * dz2);
+        stress_dot(artb, gbr, gbz, dr2, dz2);
+        const double tr = fn * (ra * cr + rb * dr2), tz = fn * (ra * cz + rb * dz2);
         fr += tr;
         fz += tz;
         heat += 0.5 * (dvr * tr + dvz * tz);
@@ -653,33 +672,34 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     const bool own_b = both && (newton_pair || b < nlocal);
     double *suma = msum[a];
     double *sumb = msum[b];
+    const double va = pa[PD_VOL], vb = pb[PD_VOL];
     if constexpr (!FORCES) {
-      suma[0] += vol[b] * kvz * gaz;
-      suma[1] += vol[b] * kvr * gar;
-      suma[2] += vol[b] * kvz * gar;
-      suma[3] += vol[b] * kvr * gaz;
+      suma[0] += vb * kvz * gaz;
+      suma[1] += vb * kvr * gar;
+      suma[2] += vb * kvz * gar;
+      suma[3] += vb * kvr * gaz;
       if (own_b) {
-        sumb[0] += vol[a] * kvz * gbz;
-        sumb[1] += vol[a] * kvr * gbr;
-        sumb[2] += vol[a] * kvz * gbr;
-        sumb[3] += vol[a] * kvr * gbz;
+        sumb[0] += va * kvz * gbz;
+        sumb[1] += va * kvr * gbr;
+        sumb[2] += va * kvz * gbr;
+        sumb[3] += va * kvr * gbz;
       }
       return;
     }
-    suma[4] += vol[b] * fz;
-    suma[5] += vol[b] * fr;
-    suma[6] += vol[b] * heat;
+    suma[4] += vb * fz;
+    suma[5] += vb * fr;
+    suma[6] += vb * heat;
     if (is_contact) {
-      suma[7] += vol[b] * w;
-      suma[8] += vol[b] * slide;
+      suma[7] += vb * w;
+      suma[8] += vb * slide;
     }
     if (own_b) {
-      sumb[4] -= vol[a] * fz;
-      sumb[5] -= vol[a] * fr;
-      sumb[6] += vol[a] * heat;
+      sumb[4] -= va * fz;
+      sumb[5] -= va * fr;
+      sumb[6] += va * heat;
       if (is_contact) {
-        sumb[7] += vol[a] * w;
-        sumb[8] += vol[a] * slide;
+        sumb[7] += va * w;
+        sumb[8] += va * slide;
       }
     }
   };
@@ -1238,7 +1258,7 @@ void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairAxisph::memory_usage()
 {
-  const double per_atom = 6.0 + NACC + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 : 0.0);
+  const double per_atom = 6.0 + NACC + (mech_flag ? 4.0 + NSUM + 5.0 + 3.0 + 3.0 + NPD : 0.0);
   return (per_atom * nmax + (double) stencil.capacity() + (double) geometry.capacity()) *
       sizeof(double) + (double) contact_pairs.capacity() * sizeof(ContactPair);
 }
