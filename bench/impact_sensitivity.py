@@ -10,6 +10,7 @@ writes docs/impact-sensitivity.md.
 from __future__ import annotations
 
 import argparse
+import datetime
 import json
 import subprocess
 import sys
@@ -31,6 +32,11 @@ KEYS = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um"
         "splat_radius_40ns_um", "viscous_heat_of_KE0", "energy_error_of_KE0", "wall")
 
 
+def run_time(path: Path) -> str:
+    """When a row was run: the modification time of the file its numbers come from."""
+    return datetime.datetime.fromtimestamp(path.stat().st_mtime).strftime("%Y-%m-%d %H:%M")
+
+
 def early_numbers(out: Path) -> dict:
     """The key numbers at 10 and 20 ns of a run that stopped later, from its log and dump."""
     log_file, dump_file = out / "log.txt", out / "impact.dump"
@@ -41,7 +47,7 @@ def early_numbers(out: Path) -> dict:
     if frames[-1].time < 20e-9:
         return {}
     numbers = key_numbers(frames, log).values
-    return {k: numbers[k] for k in EARLY}
+    return dict({k: numbers[k] for k in EARLY}, run=run_time(log_file))
 
 
 def main() -> None:
@@ -62,7 +68,7 @@ def main() -> None:
             saved = OUT / f"M2-level{args.level}" / "key_numbers.json"
         if args.only is not None and index not in args.only:
             if saved.is_file():
-                rows.append((name, json.loads(saved.read_text()), ""))
+                rows.append((name, dict(json.loads(saved.read_text()), run=run_time(saved)), ""))
             elif (out / "log.txt").is_file():
                 errors = [line for line in (out / "log.txt").read_text().splitlines()
                           if "ERROR" in line]
@@ -83,21 +89,23 @@ def main() -> None:
                          errors[0] if errors else text[-300:]))
             print(name, rows[-1][2], rows[-1][1], flush=True)
             continue
-        rows.append((name, json.loads((out / "key_numbers.json").read_text()), ""))
+        saved = out / "key_numbers.json"
+        rows.append((name, dict(json.loads(saved.read_text()), run=run_time(saved)), ""))
         print(name, {k: rows[-1][1][k] for k in KEYS}, flush=True)
     lines = ["# Sensitivity of the impact to the numerical parameters", "",
              f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}"
              + (f" --only {' '.join(map(str, args.only))}" if args.only is not None else "")
              + f"` (case M2, "
              f"level {args.level}; the issue asks for level 6, which costs 15 min a run here).",
-             "", "| variant | " + " | ".join(KEYS) + " |", "|" + "---|" * (len(KEYS) + 1)]
+             "", "| variant | " + " | ".join(KEYS) + " | run |", "|" + "---|" * (len(KEYS) + 2)]
     for name, data, err in rows:
         if data is None:
             last = err.strip().splitlines()[-1] if err.strip() else ""
             lines.append(f"| {name} | {last if last == 'not run yet' else 'stopped: ' + last} |")
         else:
             lines.append(f"| {name} | " + " | ".join(
-                f"{data[k]:.4g}" if k in data else "stopped" for k in KEYS) + " |")
+                f"{data[k]:.4g}" if k in data else "stopped" for k in KEYS)
+                + f" | {data.get('run', '')} |")
     lines.append("")
     stopped = [(name, err) for name, _, err in rows if err and err != "not run yet"]
     for name, err in stopped:

@@ -30,13 +30,22 @@ PLATE = ROOT / "examples" / "elastic-impact" / "in.plate_impact"
 NOTES = """
 ## Notes
 
-- At 0.1 um the mirror-image impact develops a jet along the contact plane (particles
-  at r ~ 25 um moving at ~2000 m/s at 13-25 ns) that heats past the melting point
-  (Y = 0) to several thousand kelvin, mostly by the artificial viscosity; the run then
-  stops with the temperature or density check naming the atom. The energy goal at
-  0.1 um is therefore not met here; at 0.25 um the energy error is 0.3 %. The
-  jet needs the tensile-instability and fracture work of the stability issue.
-- The artificial viscosity takes 70 % (1 um) to 39 % (0.25 um) of the impact energy
+- At 0.1 um the mirror-image impact develops a thin sheet (a jet) along the contact
+  plane that leaves the rim at up to ~2000 m/s and reaches r = 42-45 um by 40 ns (the
+  largest radius in the table is that of the jet; the deck's box has room for it). The
+  run now reaches 40 ns and conserves energy to 0.2 % of the impact energy. Builds
+  before the bounded gradient correction stopped it at 25.6 ns (an atom of the jet at
+  T = -70311 K): where the moment matrix M of a particle was nearly singular
+  (det M < 0.01 (tr M / 2)^2) they replaced M^-1 by the scalar 2 / tr M, a switch that
+  doubles the strain rate of a particle in a filament (the filament test in
+  tests/test_mechanics.py measures exactly this factor 2 with the old rule) and makes
+  the correction jump between steps. The correction is now bounded by raising the
+  small eigenvalue of M (`pair_style axisph correction qmin`), continuous in the
+  particle positions; qmin = 0.2 changes the coarser runs by less than 2e-4 and the
+  0.1 um run by 0.05 % of the height.
+- Loop times in the sphere table were measured while other jobs shared the 2 cores;
+  throughput figures are on the performance page.
+- The artificial viscosity takes 70 % (1 um) to 22 % (0.1 um) of the impact energy
   as heat and falls with h; alpha = 0.5 and 2 change the final height by -11 % and
   +14 % at 0.5 um (the table above).
 - Checks in the test suite with their measured values: rigid rotation of a

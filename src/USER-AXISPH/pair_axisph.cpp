@@ -40,8 +40,9 @@ enum { PD_SIG = 0, PD_L = 3, PD_C = 6, PD_RHO = 7, PD_VOL = 8, PD_R = 9, NPD = 1
 static constexpr double DEFAULT_ART_N = 4.0;
 // smallest eigenvalue ratio of the moment matrix the gradient correction keeps
 static constexpr double DEFAULT_QMIN = 0.0025;
-// cached per listed pair: w, (dw/dr)/r of the pair and of the mirror image
-static constexpr int NGEOM = 4;
+// cached per listed pair: (dw/dr)/r (0 beyond the support); mirror images, rare, are
+// evaluated where they are needed
+static constexpr int NGEOM = 1;
 
 /* ---------------------------------------------------------------------- */
 
@@ -618,8 +619,10 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   // the interaction of a with b (or b's image), to both if both; a contact pair that
   // does not push the bodies apart does not interact (eq. 15)
   auto interact = [&](int a, int b, int image, double dr, double dz, double dvr, double dvz,
-                      int is_contact, bool both, double w, double fdr) {
+                      int is_contact, bool both, double fdr) {
     const double *pa = pairdata[a], *pb = pairdata[b];
+    // the kernel value itself is needed by contact pairs (eq. 16) and the artificial stress
+    const double w = (is_contact || art_eps > 0.0) ? kernel.value(sqrt(dr * dr + dz * dz)) : 0.0;
     const double wr = fdr * dr, wz = fdr * dz;
     double gar, gaz, gbr, gbz;
     corrected(pa, 0, wr, wz, gar, gaz);
@@ -709,14 +712,15 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   if constexpr (!FORCES) {
     for (const ContactPair &c : contact_pairs) {
       const int i = c.i, j = c.j;
-      const double *geom = geometry.data() + NGEOM * c.pair;
       const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
       const double dvz = v[j][1] - v[i][1];
-      interact(i, j, 0, dr, dz, v[j][0] - v[i][0], dvz, 1, true, geom[0], geom[1]);
-      if (AXISYM && geom[2] > 0.0) {
-        const double sx = x[i][0] + x[j][0], mvr = -v[j][0] - v[i][0];
-        interact(i, j, 1, sx, dz, mvr, dvz, 1, false, geom[2], geom[3]);
-        if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 1, false, geom[2], geom[3]);
+      interact(i, j, 0, dr, dz, v[j][0] - v[i][0], dvz, 1, true, geometry[c.pair]);
+      const double sx = x[i][0] + x[j][0];
+      if (AXISYM && sx * sx + dz * dz < cutsq_k) {
+        const double fdrm = kernel.dwdr_over_r(sqrt(sx * sx + dz * dz));
+        const double mvr = -v[j][0] - v[i][0];
+        interact(i, j, 1, sx, dz, mvr, dvz, 1, false, fdrm);
+        if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 1, false, fdrm);
       }
     }
     return;
@@ -731,9 +735,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
 
     // the particle's own mirror image
     if (AXISYM && 2.0 * xi < cut) {
-      double ws, fdrs;
-      kernel.eval(2.0 * xi, ws, fdrs);
-      interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false, ws, fdrs);
+      interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false, kernel.dwdr_over_r(2.0 * xi));
     }
 
     const int *jlist = firstneigh[i];
@@ -745,16 +747,18 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
       if (dr * dr + dz * dz >= cutsq_k) continue;
       const int is_contact = contact[itype][type[j]];
       const double dvz = v[j][1] - vzi;
-      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true, geom[0], geom[1]);
+      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true, geom[0]);
 
       // mirror images: of j seen by i and of i seen by j, with v_r reversed
       if (AXISYM) {
         const double sx = xi + xj;
-        if (sx * sx + dz * dz < cutsq_k) {
+        const double rsqm = sx * sx + dz * dz;
+        if (rsqm < cutsq_k) {
+          const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
           const double mvr = -v[j][0] - vri;
-          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false, geom[2], geom[3]);
+          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false, fdrm);
           if (newton_pair || j < nlocal)
-            interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false, geom[2], geom[3]);
+            interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false, fdrm);
         }
       }
     }
@@ -897,15 +901,14 @@ void PairAxisph::compute_weights()
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
-      geom[0] = geom[1] = geom[2] = geom[3] = 0.0;
+      geom[0] = 0.0;
       if (rsq >= cutsq_k) continue;
       const bool jown = newton_pair || j < nlocal;
       const bool same = !contact_i[type[j]];
       const double dvr = v[j][0] - vri, dvz = v[j][1] - vzi;
       double w, fdr;
       kernel.eval(sqrt(rsq), w, fdr);
-      geom[0] = w;
-      geom[1] = fdr;
+      geom[0] = fdr;
       if (same) {
         if (moments) {
           moment(i, vol[j], fdr, delx, dely);
@@ -924,8 +927,6 @@ void PairAxisph::compute_weights()
         if (rsqm < cutsq_k) {
           double wm, fdrm;
           kernel.eval(sqrt(rsqm), wm, fdrm);
-          geom[2] = wm;
-          geom[3] = fdrm;
           w += wm;
           if (same) {
             const double mvr = -v[j][0] - vri;
@@ -1067,7 +1068,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
 
       // weights of the direct pair and, next to the axis, of the partner's mirror image
       // (kernel derivatives from compute_weights of this step)
-      const double fdr = geom[1];
+      const double fdr = geom[0];
       const double g = gs * fdr * rsq / (rsq + etah2);
       double gi = g, gj = g;
       if (!CONSERVE && AXISYM) {
@@ -1082,7 +1083,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
         const double sx = xi + xj;
         const double rsqm = sx * sx + dely * dely;
         if (rsqm < cutsq_k) {
-          const double fdrm = geom[3];
+          const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
           const double gm = gs * fdrm * rsqm / (rsqm + etah2);
           if (CONSERVE) {
             // radius at the midpoint of the segment to the mirror image

@@ -107,7 +107,7 @@ class PairAxisph : public Pair {
   double **rart;    // artificial stress (zz, rr, zr) of owned and ghost atoms
   double **pairdata;    // per-atom data of the momentum pair loop, one row each (PD_*)
   std::vector<double> stencil;    // pair conduction weights (a_ij, a_ji) in neighbour-list order
-  std::vector<double> geometry;   // kernel of each listed pair and its mirror, see compute_weights
+  std::vector<double> geometry;   // (dw/dr)/r of each listed pair, see compute_weights
   // pairs of different bodies in the neighbour list, with their index into geometry
   struct ContactPair {
     int i, j;
