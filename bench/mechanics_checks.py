@@ -30,10 +30,16 @@ PLATE = ROOT / "examples" / "elastic-impact" / "in.plate_impact"
 NOTES = """
 ## Notes
 
-- At 0.1 um the mirror-image impact develops a thin sheet (a jet) along the contact
-  plane that leaves the rim at up to ~2000 m/s and reaches r = 42-45 um by 40 ns (the
-  largest radius in the table is that of the jet; the deck's box has room for it). The
-  run now reaches 40 ns and conserves energy to 0.2 % of the impact energy. Builds
+- At 0.1 um the mirror-image impact develops a thin jet along the contact plane: about
+  40 particles (0.3 % of the sphere) leave the rim at ~1000 m/s and reach r = 42-45 um
+  by 40 ns, while 99 % of the particles stay within r = 18.7 um (the largest radius in
+  the table is that of the jet; the deck's box has room for it). The hottest particles
+  are in the jet: heated at the edge of the contact zone in the first 4 ns (the hottest
+  to 5400 K; this run does not separate viscous from plastic heating per particle); 138 particles (0.9 %) are above the melting
+  point at 40 ns, the 99th percentile of the temperature is 905 K (qmin = 0.2 run with
+  dumps every 2 ns, `lmp -in in.sphere_wall -var dx 0.1e-6 -var qmin 0.2 -var tdump
+  2e-9`, analysed by `python bench/sphere_jet.py sphere.dump`). The run reaches 40 ns and
+  conserves energy to 0.2 % of the impact energy. Builds
   before the bounded gradient correction stopped it at 25.6 ns (an atom of the jet at
   T = -70311 K): where the moment matrix M of a particle was nearly singular
   (det M < 0.01 (tr M / 2)^2) they replaced M^-1 by the scalar 2 / tr M, a switch that
