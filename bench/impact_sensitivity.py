@@ -32,6 +32,12 @@ KEYS = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um"
         "splat_radius_40ns_um", "viscous_heat_of_KE0", "energy_error_of_KE0", "wall")
 
 
+def shown(path: Path) -> str:
+    """A path as the page shows it: relative to the repository where it is inside."""
+    path = path.resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
 def run_time(path: Path) -> str:
     """When a row was run: the modification time of the file its numbers come from."""
     return datetime.datetime.fromtimestamp(path.stat().st_mtime).strftime("%Y-%m-%d %H:%M")
@@ -58,6 +64,8 @@ def main() -> None:
                         help="run only these cases (indices into the list); the others are "
                              "taken from earlier runs where they exist")
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "impact-sensitivity.md")
+    parser.add_argument("--notes", type=Path,
+                        help="text appended to the page (the discussion of the table)")
     args = parser.parse_args()
     rows = []
     for index, (name, variables) in enumerate(CASES):
@@ -95,7 +103,8 @@ def main() -> None:
     lines = ["# Sensitivity of the impact to the numerical parameters", "",
              f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}"
              + (f" --only {' '.join(map(str, args.only))}" if args.only is not None else "")
-             + f"` (case M2, "
+             + (f" --notes {shown(args.notes)}" if args.notes is not None else "")
+             + f" --doc {shown(args.doc)}` (case M2, "
              f"level {args.level}; the issue asks for level 6, which costs 15 min a run here).",
              "", "| variant | " + " | ".join(KEYS) + " | run |", "|" + "---|" * (len(KEYS) + 2)]
     for name, data, err in rows:
@@ -113,6 +122,8 @@ def main() -> None:
                      "at 10 and 20 ns are from its dump.")
     if stopped:
         lines.append("")
+    if args.notes is not None:
+        lines += [args.notes.read_text().rstrip(), ""]
     args.doc.write_text("\n".join(lines))
     print(f"wrote {args.doc}")
 
