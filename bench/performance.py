@@ -359,10 +359,16 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
     lines += [
         "",
-        "Not measured by this script: the cost of contact for a single body (a pair of the "
-        "same body skips the contact branch; there is no contact pass to skip), threads "
-        "(no /omp variant is built). The parallel efficiency varies between runs of this "
-        "script by about 0.1 on this machine (an earlier run gave 0.85 for the impact where this one gives the value above).",
+        "Contact costs a single body nothing by construction: the strain rates of pairs of "
+        "one body are summed with the kernel sums, and the one extra pass, over the contact "
+        "pairs only (recorded while the kernel sums run), is skipped when no two types are in "
+        "contact. Not built: an /omp variant (the half-list loops scatter into both atoms of "
+        "a pair; threads would need per-thread force arrays or a full list, and 2 MPI ranks "
+        "already share this machine's 2 cores). The plugin is compiled for the build "
+        "machine's CPU (-march=native, CMake option AXISPH_NATIVE; compare a build with "
+        "-DAXISPH_NATIVE=OFF by hand: here it was faster on one rank and about as fast on two, "
+        "where memory traffic limits both). The parallel efficiency varies between runs of this "
+        "script by about 0.1 on this machine.",
         "",
     ]
     lines += [
