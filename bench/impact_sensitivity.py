@@ -26,8 +26,8 @@ OUT = ROOT / "examples" / "cold-spray-al-ti" / "output"
 CASES = [("reference", []), ("alpha = 0.5", ["alpha=0.5"]), ("alpha = 2", ["alpha=2.0"]),
          ("h = 1.6 spacings", ["hfac=1.6"]), ("h = 1.3 spacings", ["hfac=1.3"]),
          ("linear interface rule", ["rule=linear"]), ("kappa1 = 0.15", ["kappa1=0.15"])]
-# the quantities a run that stops after 20 ns still gives
-EARLY = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa")
+# the quantities a run that stops early still gives, with the time they need
+EARLY = {"T_max_rstar_20ns_C": 20e-9, "sig_zz_axis_interface_10ns_GPa": 10e-9}
 KEYS = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
         "splat_radius_40ns_um", "viscous_heat_of_KE0", "energy_error_of_KE0", "wall")
 
@@ -44,16 +44,17 @@ def run_time(path: Path) -> str:
 
 
 def early_numbers(out: Path) -> dict:
-    """The key numbers at 10 and 20 ns of a run that stopped later, from its log and dump."""
+    """The key numbers at 10 and 20 ns of a run that stopped early, as far as it got."""
     log_file, dump_file = out / "log.txt", out / "impact.dump"
     if not (log_file.is_file() and dump_file.is_file()):
         return {}
     log = parse_log(log_file.read_text())
     frames = read_dump(dump_file)
-    if frames[-1].time < 20e-9:
+    reached = {k: t for k, t in EARLY.items() if frames[-1].time >= t * (1.0 - 1e-6)}
+    if not reached:
         return {}
     numbers = key_numbers(frames, log).values
-    return dict({k: numbers[k] for k in EARLY}, run=run_time(log_file))
+    return dict({k: numbers[k] for k in reached}, run=run_time(log_file))
 
 
 def main() -> None:
@@ -118,8 +119,8 @@ def main() -> None:
     lines.append("")
     stopped = [(name, err) for name, _, err in rows if err and err != "not run yet"]
     for name, err in stopped:
-        lines.append(f"{name} stopped before 40 ns: `{err.strip().splitlines()[-1]}`; its values "
-                     "at 10 and 20 ns are from its dump.")
+        lines.append(f"{name} stopped before 40 ns: `{err.strip().splitlines()[-1]}`; the values "
+                     "it reached (10 ns, 20 ns) are from its dump.")
     if stopped:
         lines.append("")
     if args.notes is not None:
