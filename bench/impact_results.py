@@ -67,7 +67,7 @@ def main() -> None:
         "the runs of `python bench/impact_ladder.py`; this page by `python bench/impact_results.py "
         f"--levels {' '.join(map(str, args.levels))} --nocond-levels "
         f"{' '.join(map(str, args.nocond_levels))}`. The paper shows its figures at level 8 and "
-        "calls level 7 converged; level 8 (about 1.5 hours here by the estimate of the "
+        "calls level 7 converged; level 8 (about 1.3 hours here by the estimate of the "
         "performance page) was not run. Definitions: "
         "`python/axisph/impact.py`.",
         "",
@@ -91,8 +91,8 @@ def main() -> None:
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
         "the main reason why our temperatures exceed the paper's at equal resolution. It also "
-        "acts between the approaching bodies as soon as their kernels overlap (as the model "
-        "has it, MODEL.md section 4): the first particle layers of both bodies heat by several "
+        "acts between the approaching bodies as soon as their kernels overlap (the paper's contact "
+        "model, eqs. 12-16): the first particle layers of both bodies heat by several "
         "hundred kelvin before geometric contact (the stability map's hottest-particle column "
         "shows this at every setting)."
         % (100 * fine["viscous_heat_of_KE0"], finest,

@@ -106,7 +106,7 @@ def main() -> None:
              + (f" --only {' '.join(map(str, args.only))}" if args.only is not None else "")
              + (f" --notes {shown(args.notes)}" if args.notes is not None else "")
              + f" --doc {shown(args.doc)}` (case M2, "
-             f"level {args.level}; the issue asks for level 6, which costs 15 min a run here).",
+             f"level {args.level}; a level-6 run costs about 15 min on 2 cores here).",
              "", "| variant | " + " | ".join(KEYS) + " | run |", "|" + "---|" * (len(KEYS) + 2)]
     for name, data, err in rows:
         if data is None:

@@ -43,8 +43,9 @@ NOTES = """
   before the bounded gradient correction stopped it at 25.6 ns (an atom of the jet at
   T = -70311 K): where the moment matrix M of a particle was nearly singular
   (det M < 0.01 (tr M / 2)^2) they replaced M^-1 by the scalar 2 / tr M, a switch that
-  doubles the strain rate of a particle in a filament (the filament test in
-  tests/test_mechanics.py measures exactly this factor 2 with the old rule) and makes
+  doubles the strain rate of a particle in a filament (tests/test_mechanics.py
+  stretches such a filament: the old rule gave twice the exact rate, the bounded
+  correction gives it to 1e-6) and makes
   the correction jump between steps. The correction is now bounded by raising the
   small eigenvalue of M (`pair_style axisph correction qmin`), continuous in the
   particle positions; qmin = 0.2 changes the coarser runs by less than 2e-4 and the

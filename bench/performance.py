@@ -321,9 +321,11 @@ def write_doc(args, lattice, scaling, l8, rows):
             f"flattens), so the full run would take about "
             f"{growth * l8['estimated_wall'] / 60:.0f} minutes (an estimate from measured "
             "steps, not a full run). Memory: "
-            f"{l8['memory_rank_mb']:.0f} MB per rank as LAMMPS counts it "
-            f"({l8['bytes_per_particle']:.0f} bytes per particle), peak resident "
-            f"{l8['peak_rss_mb']:.0f} MB for the whole job: far below the 24 GB here.",
+            f"LAMMPS counts {l8['bytes_per_particle']:.0f} bytes per particle "
+            f"({l8['bytes_per_particle'] * l8['atoms'] / l8['nprocs'] / 2 ** 20:.0f} MB per "
+            f"rank on average, {l8['memory_rank_mb']:.0f} MB on the largest rank); the "
+            f"largest process peaked at {l8['peak_rss_mb']:.0f} MB resident: far below the "
+            "24 GB here.",
             "",
         ]
     full = next(r for r in lattice if r["name"].startswith("axisph full"))
@@ -355,7 +357,7 @@ def write_doc(args, lattice, scaling, l8, rows):
          f"levels 1-{rows[-1]['level']}: {ladder_wall / 60:.0f} min, plus level 8",
          verdict(ladder_wall + (l8_wall if l8 else 0.0) < 3600)),
     ]
-    lines += ["## Goals of the performance issue", "", "| goal | measured | |", "|---|---|---|"]
+    lines += ["## Performance goals", "", "| goal | measured | |", "|---|---|---|"]
     lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
     lines += [
         "",

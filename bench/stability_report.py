@@ -69,8 +69,9 @@ def map_section(data):
         f"heat-only scenes still applies). {len(early)} of the {len(runs)} runs show the same "
         "first warning sign: the artificial viscosity between the approaching bodies heats "
         "the first particle layers above the melting point of the particle before geometric "
-        "contact (t = 0), see the results page; the slowest (300 m/s) and the smallest "
-        "(5 um) impacts do not. "
+        "contact (t = 0), see the results page; it is absent from the slowest (300 m/s) "
+        "and the smallest (5 um) impacts, from the Cu particles (of higher melting point) "
+        "and from the two runs that stop in their first steps. "
         f"{len(box)} run(s) stop because a plate particle next to the axis is squeezed "
         "through the particle rows of the rigid base and leaves the box (the box check names "
         "it): the fastest impacts (1000, 1500 m/s) and the dense particles (Cu, W). A base "
@@ -112,7 +113,7 @@ def stiff_section(data):
     h1 = data["h1"]
     lines += [
         "",
-        f"Heat only, the point source H1 at {h1['dx'] * 1e6:g} um against its exact solution "
+        f"Heat only, the plane source H1 at {h1['dx'] * 1e6:g} um against its exact solution "
         "(the step of subcycle and rkl2 is 'stretch' times tau_2):",
         "",
         "| scheme | kappa2 | stretch | steps | loop time (s) | L2 error 50 ns | L2 error 250 ns |",
@@ -201,7 +202,7 @@ def tensile_section(data):
                   "pairing in the intensely sheared layer" + shear + ", where the particle "
                   "areas shrink as the rings move outwards while h stays fixed" + crowd
                   + ". The artificial stress, which acts on tensile principal stresses "
-                  "only, does not remove it and changes the key numbers by less than 1 %; it is "
+                  "only, does not remove it and changes the key numbers by less than 1.5 %; it is "
                   "an option, off by default. An adaptive smoothing length (h following "
                   "sqrt(S)) or a kernel without the pairing instability (Wendland) are the "
                   "likely remedies and are not built."]

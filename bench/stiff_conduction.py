@@ -151,7 +151,7 @@ def plot(result) -> None:
             ax.annotate(f"x{r['stretch']}" if heat != "explicit" else f"k2 {r['kappa2']}",
                         (r["time"], r["l2_250"]), fontsize=7, textcoords="offset points",
                         xytext=(4, 4))
-    ax.set_title(f"H1 point source, {result['h1']['dx'] * 1e6:g} um, error vs exact", fontsize=9)
+    ax.set_title(f"H1 plane source, {result['h1']['dx'] * 1e6:g} um, error vs exact", fontsize=9)
     ax.set_xlabel("LAMMPS loop time (s)")
     ax.set_ylabel("relative L2 error")
     ax.legend(fontsize=7)

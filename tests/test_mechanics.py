@@ -1,4 +1,4 @@
-"""Elastic-plastic mechanics against analytic limits (issue: one-body mechanics)."""
+"""Elastic-plastic mechanics against analytic limits."""
 
 from __future__ import annotations
 
