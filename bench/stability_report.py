@@ -242,7 +242,7 @@ def main() -> None:
         "when: a temperature becomes non-finite or non-positive; a density leaves *rhoratio* "
         "(default 0.5-2 rho0); a position or velocity becomes non-finite; an atom crosses the "
         "axis; an atom leaves a non-periodic box (checked after each drift, before LAMMPS "
-        "would lose it); an atom gets more than *embed* (default 0.75) of its kernel sum from "
+        "would lose it); an atom gets more than *embed* (default 0.85) of its kernel sum from "
         "another body, i.e. it has passed into that body (at interfaces the share stays near "
         f"0.5: at most {embedded_ok:.2f} in the completed runs of the map; interface particles "
         "can come far closer than a spacing, so distance is no criterion); the "

@@ -70,7 +70,7 @@ struct Material {
   }
   // longitudinal sound speed sqrt((K + 4 mu / 3) / rho)
   double sound_speed(double rho) const;
-  // density of zero pressure at temperature T (thermal expansion, MODEL.md section 6)
+  // density of zero pressure at temperature T (thermal expansion of the cold + thermal EOS)
   double zero_pressure_density(double temp) const;
 };
 

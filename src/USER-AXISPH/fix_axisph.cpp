@@ -33,7 +33,7 @@ static constexpr double DEFAULT_KAPPA2 = 0.1;
 static constexpr double DEFAULT_TEMP = 293.15;
 static constexpr double DEFAULT_RHO_LO = 0.5;
 static constexpr double DEFAULT_RHO_HI = 2.0;
-static constexpr double DEFAULT_EMBED_MAX = 0.75;
+static constexpr double DEFAULT_EMBED_MAX = 0.85;
 
 // per-atom custom properties of the state, in the order of the idx_* members
 // values per atom of the forward communication with mechanics (rho, T, S, v)
@@ -701,8 +701,9 @@ void FixAxisph::check_box()
 
 /* ----------------------------------------------------------------------
    an atom that passed into another body has most of its kernel sum from
-   that body; at an interface the share of the other bodies is at most
-   about one half (0.50 measured in the impact examples)
+   that body (all but its own term w(0) S, a share of 0.89 at h = 2
+   spacings); at an interface the share of the other bodies stays near one
+   half, with transients to 0.78 where the interface rolls up (impact, level 6)
 ------------------------------------------------------------------------- */
 
 void FixAxisph::check_contact()

@@ -304,7 +304,7 @@ void PairAxisph::init_style()
     error->warning(FLERR,
                    "Pair style axisph: neighbor skin {:.4g} exceeds the kernel support 2h = {:.4g}; "
                    "neighbour lists will be much larger than needed (set e.g. neighbor {:.3g} bin)",
-                   neighbor->skin, kernel.cut, 0.1 * kernel.cut);
+                   neighbor->skin, kernel.cut, 0.05 * kernel.cut);
 
   neighbor->add_request(this);
 }
@@ -872,7 +872,7 @@ void PairAxisph::compute_weights()
   int **firstneigh = list->firstneigh;
   const double w0 = kernel.value(0.0);
 
-  // the kernel of every listed pair and of its mirror image, for the passes of this step
+  // (dw/dr)/r of every listed pair, for the later passes of this step
   bigint npairs = 0;
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
   geometry.resize(NGEOM * npairs);
