@@ -1,4 +1,4 @@
-"""Heat conduction against exact solutions (CASES.md H1-H3) at coarse spacings."""
+"""Heat conduction against exact solutions (cases H1-H3) at coarse spacings."""
 
 from __future__ import annotations
 

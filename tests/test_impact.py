@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from axisph.dump import read_dump
-from axisph.impact import key_numbers, parse_log
+from axisph.impact import impedance_match, key_numbers, parse_log
 from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
@@ -49,6 +49,19 @@ def test_impact_key_numbers_level1(tmp_path: Path) -> None:
     last = read_dump(tmp_path / "impact.dump")[-1]
     ti = last["type"] == 2
     assert np.median(last["d_temp"][ti]) - 273.15 < 2.0
+
+
+def test_m1_axis_stress_near_impedance_match(tmp_path: Path) -> None:
+    # case M1 (constant yield, no conduction): in the first fraction of a nanosecond the
+    # axis is in uniaxial strain, whose stress is the 1d two-wave impedance match of Al on
+    # Ti (4.885 GPa); the coarse SPH front reaches most of it (measured 0.919 at level 1,
+    # 0.998 at level 4 in docs/verification-impact-m1.md)
+    result = run_deck(IMPACT, tmp_path, level=1, case="M1", conduction="no", tend=1e-9,
+                      tdump=0.05e-9, dump="early.dump", restart=0)
+    dx = parse_log(result.output)["dx"]
+    peak = max(float(-f["f_sph[4]"][f["x"] < 1.5 * dx].min())
+               for f in read_dump(tmp_path / "early.dump"))
+    assert 0.85 < peak / impedance_match(550.0) < 1.05
 
 
 def test_contact_does_not_stick(tmp_path: Path) -> None:

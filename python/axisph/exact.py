@@ -1,4 +1,4 @@
-"""Exact solutions of the heat-conduction verification cases (CASES.md H1-H3)."""
+"""Exact solutions of the heat-conduction verification cases H1-H3."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Key numbers of the Al-on-Ti impact (CASES.md M1, M2) from its dumps and log."""
+"""Key numbers of the Al-on-Ti impact (cases M1 and M2) from its dumps and log."""
 
 from __future__ import annotations
 
@@ -174,3 +174,33 @@ PAPER: Dict[str, Optional[str]] = {
     "ti_heating_p99_K": "practically none",
     "ti_epsp_max": "practically none",
 }
+
+
+# rho0, K, mu, Y of the impact deck's M1 materials
+M1_AL = (2700.0, 73e9, 24.8e9, 0.3e9)
+M1_TI = (4500.0, 103e9, 39.2e9, 1.0e9)
+
+
+def two_wave(material):
+    """Elastic precursor (stress, particle velocity) and plastic impedance of one material.
+
+    The deck's cold pressure K (1 - rho0/rho) is linear in the Lagrangian strain, so in
+    uniaxial strain the elastic wave carries sig = (K + 4 mu/3) eps up to the Hugoniot
+    elastic limit and the plastic wave the slope K beyond it, each at a fixed speed.
+    """
+    rho, k, mu, y = material
+    z_elastic = rho * np.sqrt((k + 4.0 * mu / 3.0) / rho)
+    z_plastic = rho * np.sqrt(k / rho)
+    hel = (k + 4.0 * mu / 3.0) * y / (2.0 * mu)
+    return hel, hel / z_elastic, z_plastic
+
+
+def impedance_match(v: float = 550.0, first=M1_AL, second=M1_TI) -> float:
+    """Interface stress of two half-spaces meeting at v, each in a two-wave state."""
+    hel_a, u_a, z_a = two_wave(first)
+    hel_b, u_b, z_b = two_wave(second)
+    # u_a + (s - hel_a)/z_a + u_b + (s - hel_b)/z_b = v, both above their limits
+    stress = (v - u_a - u_b + hel_a / z_a + hel_b / z_b) / (1.0 / z_a + 1.0 / z_b)
+    if stress <= max(hel_a, hel_b):
+        raise ValueError("impact too slow for plastic waves in both materials")
+    return stress
