@@ -103,10 +103,11 @@ def main() -> None:
         print(name, {k: rows[-1][1][k] for k in KEYS}, flush=True)
     lines = ["# Sensitivity of the impact to the numerical parameters", "",
              f"`python bench/impact_sensitivity.py --level {args.level} --np {args.np}"
-             + (f" --only {' '.join(map(str, args.only))}" if args.only is not None else "")
+             # an empty --only only rewrites the page: the command shown reruns every case
+             + (f" --only {' '.join(map(str, args.only))}" if args.only else "")
              + (f" --notes {shown(args.notes)}" if args.notes is not None else "")
              + f" --doc {shown(args.doc)}` (case M2, "
-             f"level {args.level}; a level-6 run costs about 15 min on 2 cores here).",
+             f"level {args.level}; a level-6 run costs about 10 min on 2 cores here).",
              "", "| variant | " + " | ".join(KEYS) + " | run |", "|" + "---|" * (len(KEYS) + 2)]
     for name, data, err in rows:
         if data is None:
@@ -120,7 +121,7 @@ def main() -> None:
     stopped = [(name, err) for name, _, err in rows if err and err != "not run yet"]
     for name, err in stopped:
         lines.append(f"{name} stopped before 40 ns: `{err.strip().splitlines()[-1]}`; the values "
-                     "it reached (10 ns, 20 ns) are from its dump.")
+                     "it reached by 10 or 20 ns are from its dump.")
     if stopped:
         lines.append("")
     if args.notes is not None:
