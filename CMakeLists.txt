@@ -41,7 +41,7 @@ target_compile_definitions(axisphplugin PRIVATE
   LAMMPS_SMALLBIG
   AXISPH_VERSION="${PROJECT_VERSION}"
   AXISPH_LAMMPS_VERSION="${AXISPH_LAMMPS_VERSION}")
-target_compile_options(axisphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(axisphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fopenmp-simd -fno-math-errno)
 
 # the plugin is compiled on the machine that runs it (pip install builds it from source):
 # use that CPU's instruction set (measured 8 % faster on the lattice benchmark)

@@ -47,21 +47,21 @@ class CubicSpline2D {
     return 0.0;
   }
 
-  // value and (dw/dr)/r together
-  void eval(double r, double &w, double &fdr) const
+  // value and (dw/dr)/r together, without branches (for loops the compiler vectorises);
+  // r > 0
+  struct Values {
+    double w, fdr;
+  };
+  Values eval(double r) const
   {
     const double nu = r * hinv;
     const double c = norm * hinv * hinv;
-    if (nu < 1.0) {
-      w = norm * (1.0 - nu * nu * (1.5 - 0.75 * nu));
-      fdr = c * (-3.0 + 2.25 * nu);
-    } else if (nu < 2.0) {
-      const double s = 2.0 - nu;
-      w = 0.25 * norm * s * s * s;
-      fdr = -0.75 * c * s * s / nu;
-    } else {
-      w = fdr = 0.0;
-    }
+    const double s = (nu < 2.0) ? 2.0 - nu : 0.0;
+    const double w_inner = norm * (1.0 - nu * nu * (1.5 - 0.75 * nu));
+    const double w_outer = 0.25 * norm * s * s * s;
+    const double f_inner = c * (-3.0 + 2.25 * nu);
+    const double f_outer = -0.75 * c * s * s / nu;
+    return {(nu < 1.0) ? w_inner : w_outer, (nu < 1.0) ? f_inner : f_outer};
   }
 
   // second moment (1/2) int x^2 g dA of the regularised conduction weight

@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace Axisph;
@@ -834,7 +835,7 @@ void PairAxisph::compute_weights()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const double cut = kernel.cut, cutsq_k = kernel.cutsq;
+  const double cut = kernel.cut;
 
   const bool moments = mech_flag && momentum_form == CONSERVATIVE;
   const bool kinematics = mech_flag;
@@ -846,26 +847,6 @@ void PairAxisph::compute_weights()
   }
   contact_pairs.clear();
 
-  // moment matrix M_a = sum_b S_b (-dw/dr / r) (r_a - r_b) (x) (r_a - r_b) of the own body
-  auto moment = [&](int a, double sb, double fdr, double dr, double dz) {
-    const double c = -sb * fdr;
-    double *m = wacc[a] + 2;
-    m[0] += c * dr * dr;
-    m[1] += c * dz * dz;
-    m[2] += c * dr * dz;
-  };
-  // raw velocity gradient sum_b S_b (v_b - v_a) (x) grad_a w of the own body, as
-  // (dvz/dz, dvr/dr, dvz/dr, dvr/dz); compute_kinematics applies L_a
-  auto gradient = [&](int a, double sb, double fdr, double dr, double dz, double dvr,
-                      double dvz) {
-    double *g = wacc[a] + 5;
-    const double wr = sb * fdr * dr, wz = sb * fdr * dz;
-    g[0] += dvz * wz;
-    g[1] += dvr * wr;
-    g[2] += dvz * wr;
-    g[3] += dvr * wz;
-  };
-
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -876,80 +857,48 @@ void PairAxisph::compute_weights()
   bigint npairs = 0;
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
   geometry.resize(NGEOM * npairs);
-  double *geom = geometry.data();
-  bigint pair = 0;
+  bigint first_pair = 0;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int *contact_i = contact[type[i]];
-    const double xi = x[i][0], yi = x[i][1];
-    const double vri = v[i][0], vzi = v[i][1];
-    double wi = w0 * vol[i];
-    if (axisym && 2.0 * xi < cut) {
-      double ws, fdrs;
-      kernel.eval(2.0 * xi, ws, fdrs);
-      wi += ws * vol[i];
-      if (moments) moment(i, vol[i], fdrs, 2.0 * xi, 0.0);
-      if (kinematics) gradient(i, vol[i], fdrs, 2.0 * xi, 0.0, -2.0 * vri, 0.0);
-    }
-    double wbi = wi;
-
+    const double xi = x[i][0];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++, geom += NGEOM, pair++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double rsq = delx * delx + dely * dely;
-      geom[0] = 0.0;
-      if (rsq >= cutsq_k) continue;
-      const bool jown = newton_pair || j < nlocal;
-      const bool same = !contact_i[type[j]];
-      const double dvr = v[j][0] - vri, dvz = v[j][1] - vzi;
-      double w, fdr;
-      kernel.eval(sqrt(rsq), w, fdr);
-      geom[0] = fdr;
-      if (same) {
-        if (moments) {
-          moment(i, vol[j], fdr, delx, dely);
-          if (jown) moment(j, vol[i], fdr, delx, dely);
-        }
-        if (kinematics) {
-          gradient(i, vol[j], fdr, delx, dely, dvr, dvz);
-          if (jown) gradient(j, vol[i], fdr, delx, dely, dvr, dvz);
-        }
-      } else if (mech_flag) {
-        contact_pairs.push_back({i, j, pair});
-      }
-      if (axisym) {
-        const double sx = xi + x[j][0];
-        const double rsqm = sx * sx + dely * dely;
-        if (rsqm < cutsq_k) {
-          double wm, fdrm;
-          kernel.eval(sqrt(rsqm), wm, fdrm);
-          w += wm;
-          if (same) {
-            const double mvr = -v[j][0] - vri;
-            if (moments) {
-              moment(i, vol[j], fdrm, sx, dely);
-              if (jown) moment(j, vol[i], fdrm, sx, -dely);
-            }
-            if (kinematics) {
-              gradient(i, vol[j], fdrm, sx, dely, mvr, dvz);
-              if (jown) gradient(j, vol[i], fdrm, sx, -dely, mvr, -dvz);
-            }
-          }
-        }
-      }
-      wi += w * vol[j];
-      if (jown) wacc[j][0] += w * vol[i];
-      if (same) {
-        wbi += w * vol[j];
-        if (jown) wacc[j][1] += w * vol[i];
+    double *geom = geometry.data() + NGEOM * first_pair;
+
+    double sums[NACC];
+    int ncontact;
+    if (axisym && xi < cut) {
+      if (mech_flag) weight_pairs<1, 1>(i, jnum, jlist, geom, sums, ncontact);
+      else weight_pairs<1, 0>(i, jnum, jlist, geom, sums, ncontact);
+    } else {
+      if (mech_flag) weight_pairs<0, 1>(i, jnum, jlist, geom, sums, ncontact);
+      else weight_pairs<0, 0>(i, jnum, jlist, geom, sums, ncontact);
+    }
+
+    // the self term and the particle's own mirror image
+    double wself = w0 * vol[i];
+    if (axisym && 2.0 * xi < cut) {
+      const auto [ws, fdrs] = kernel.eval(2.0 * xi);
+      wself += ws * vol[i];
+      sums[2] -= vol[i] * fdrs * 4.0 * xi * xi;
+      sums[6] -= vol[i] * fdrs * 4.0 * xi * v[i][0];
+    }
+    sums[0] += wself;
+    sums[1] += wself;
+    const int ncols = mech_flag ? NACC : 2;
+    for (int k = 0; k < ncols; k++) wacc[i][k] += sums[k];
+
+    // the pairs of i with other bodies, for the contact passes
+    if (ncontact && mech_flag) {
+      const int *contact_i = contact[type[i]];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (geom[NGEOM * jj] != 0.0 && contact_i[type[j]])
+          contact_pairs.push_back({i, j, first_pair + jj});
       }
     }
-    wacc[i][0] += wi;
-    wacc[i][1] += wbi;
+    first_pair += jnum;
   }
 
   if (newton_pair) communicate(wacc[0], true, NACC);
@@ -968,6 +917,122 @@ void PairAxisph::compute_weights()
     communicate(lmat[0], false, 3);
   }
   weights_step = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   the pairs of atom i for compute_weights, each added to both atoms: into
+   sums the W~, W, M and raw velocity gradient terms of i (NACC columns of
+   wacc), into wacc of the partners theirs, into fdr_of (dw/dr)/r of each
+   listed pair; ncontact counts the pairs with other bodies within the support
+   GENERAL = 1: with mirror images (i within the support of the axis)
+   GENERAL = 0: without branches, so that the compiler vectorises the loop: a
+     listed pair beyond the support has w = dw/dr = 0 and adds zeros
+------------------------------------------------------------------------- */
+
+template <int GENERAL, int MECH>
+void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *sums,
+                              int &ncontact)
+{
+  const double *x = atom->x[0];
+  const double *v = atom->v[0];
+  const int *type = atom->type;
+  const int *contact_i = contact[type[i]];
+  const double *area = vol;
+  double *acc = wacc[0];
+  const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
+  const double cutsq = kernel.cutsq;
+  const CubicSpline2D kern = kernel;
+  const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
+  const double si = area[i];
+
+  double w_all = 0.0, w_own = 0.0, mrr = 0.0, mzz = 0.0, mrz = 0.0;
+  double gzz = 0.0, grr = 0.0, gzr = 0.0, grz = 0.0;
+  int nother = 0;
+#pragma omp simd reduction(+ : w_all, w_own, mrr, mzz, mrz, gzz, grr, gzr, grz, nother)
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
+    const double rsq = dr * dr + dz * dz;
+    const double sj = area[j];
+    const double own = (j < nown) ? 1.0 : 0.0;
+    const int other = contact_i[type[j]];
+    nother += (rsq < cutsq) ? other : 0;
+    auto [w, fdr] = kern.eval(sqrt(rsq));
+    fdr_of[NGEOM * jj] = fdr;
+    const double same = other ? 0.0 : 1.0;
+
+    // the moment and gradient terms of i per unit area of j; j has the same terms but
+    // for the signs of the rz components of the mirror images (m2j, g2j, g3j)
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0, g0 = 0.0, g1 = 0.0, g2 = 0.0, g3 = 0.0;
+    double m2j = 0.0, g2j = 0.0, g3j = 0.0;
+    if (MECH) {
+      const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
+      const double c = same * fdr;
+      m0 = -c * dr * dr;
+      m1 = -c * dz * dz;
+      m2 = m2j = -c * dr * dz;
+      g0 = c * dvz * dz;
+      g1 = c * dvr * dr;
+      g2 = g2j = c * dvz * dr;
+      g3 = g3j = c * dvr * dz;
+    }
+    if (GENERAL) {
+      // the mirror images of j seen by i and of i seen by j, with v_r reversed: seen
+      // from j the image lies at (sx, -dz) and moves with (mvr, -dvz)
+      const double sx = xi + x[3 * j];
+      const double rsqm = sx * sx + dz * dz;
+      if (rsqm < cutsq) {
+        const auto [wm, fdrm] = kern.eval(sqrt(rsqm));
+        w += wm;
+        if (MECH) {
+          const double mvr = -v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
+          const double c = same * fdrm;
+          m0 -= c * sx * sx;
+          m1 -= c * dz * dz;
+          m2 -= c * sx * dz;
+          m2j += c * sx * dz;
+          g0 += c * dvz * dz;
+          g1 += c * mvr * sx;
+          g2 += c * dvz * sx;
+          g2j -= c * dvz * sx;
+          g3 += c * mvr * dz;
+          g3j -= c * mvr * dz;
+        }
+      }
+    }
+    w_all += w * sj;
+    w_own += same * w * sj;
+    const int row = NACC * j;
+    const double so = own * si;
+    acc[row + 0] += so * w;
+    acc[row + 1] += so * same * w;
+    if (MECH) {
+      mrr += sj * m0;
+      mzz += sj * m1;
+      mrz += sj * m2;
+      gzz += sj * g0;
+      grr += sj * g1;
+      gzr += sj * g2;
+      grz += sj * g3;
+      acc[row + 2] += so * m0;
+      acc[row + 3] += so * m1;
+      acc[row + 4] += so * m2j;
+      acc[row + 5] += so * g0;
+      acc[row + 6] += so * g1;
+      acc[row + 7] += so * g2j;
+      acc[row + 8] += so * g3j;
+    }
+  }
+  sums[0] = w_all;
+  sums[1] = w_own;
+  sums[2] = mrr;
+  sums[3] = mzz;
+  sums[4] = mrz;
+  sums[5] = gzz;
+  sums[6] = grr;
+  sums[7] = gzr;
+  sums[8] = grz;
+  ncontact = nother;
 }
 
 /* ----------------------------------------------------------------------
@@ -1040,90 +1105,106 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
     for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
     stencil.assign(2 * npairs, 0.0);
   }
-  double *weight = stencil.data();
-  const double *geom = geometry.data();
+  double *weights = stencil.data();
+  const double *geometry_i = geometry.data();
+  const double *xf = x[0];
+  const double *area = vol, *wtilde = wsum;
+  double *q = qdot, *qr = qrate;
+  bool any_linear = false;
+  for (int a = 1; a <= atom->ntypes; a++)
+    for (int b = 1; b <= atom->ntypes; b++) any_linear = any_linear || linear[a][b];
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1];
+    const double xi = xf[3 * i], yi = xf[3 * i + 1];
     const double ti = temp[i];
     const double *lam_i = lam[itype];
     const int *linear_i = linear[itype];
-    double qi = 0.0, ri = 0.0;
-
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double xj = x[j][0];
-      const double delx = xi - xj;
-      const double dely = yi - x[j][1];
-      const double rsq = delx * delx + dely * dely;
-      if (rsq >= cutsq_k) {
-        if (STORE) weight += 2;
-        continue;
-      }
-      const int jtype = type[j];
+    const double *geom = geometry_i;
+    double *weight = weights;
+    geometry_i += NGEOM * jnum;
+    if (STORE) weights += 2 * jnum;
+    double qi = 0.0, ri = 0.0;
 
-      // weights of the direct pair and, next to the axis, of the partner's mirror image
-      // (kernel derivatives from compute_weights of this step)
-      const double fdr = geom[0];
-      const double g = gs * fdr * rsq / (rsq + etah2);
-      double gi = g, gj = g;
-      if (!CONSERVE && AXISYM) {
-        gi += fdr * delx / xi;
-        gj -= fdr * delx / xj;
-      }
-      if (CONSERVE && AXISYM) {
-        gi *= 0.5 * (xi + xj);
-        gj = gi;
-      }
-      if (AXISYM) {
-        const double sx = xi + xj;
-        const double rsqm = sx * sx + dely * dely;
-        if (rsqm < cutsq_k) {
-          const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
-          const double gm = gs * fdrm * rsqm / (rsqm + etah2);
-          if (CONSERVE) {
-            // radius at the midpoint of the segment to the mirror image
-            const double gmr = gm * 0.5 * fabs(delx);
-            gi += gmr;
-            gj += gmr;
-          } else {
-            gi += gm + fdrm * sx / xi;
-            gj += gm + fdrm * sx / xj;
+    // the pairs of atom i; GENERAL: with mirror images (atoms within the support of the
+    // axis) or distance-dependent conductivities, else a loop the compiler vectorises
+    auto pairs = [&](auto general) {
+      constexpr bool GENERAL = decltype(general)::value;
+#pragma omp simd reduction(+ : qi, ri) if (!GENERAL)
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double xj = xf[3 * j];
+        const double delx = xi - xj;
+        const double dely = yi - xf[3 * j + 1];
+        const double rsq = delx * delx + dely * dely;
+        const int jtype = type[j];
+
+        // weights of the direct pair and, next to the axis, of the partner's mirror image
+        // (kernel derivatives from compute_weights of this step, 0 beyond the support: a
+        // listed pair outside it adds zeros, which keeps the loop free of branches)
+        const double fdr = geom[NGEOM * jj];
+        const double g = gs * fdr * rsq / (rsq + etah2);
+        double gi = g, gj = g;
+        if (!CONSERVE && AXISYM) {
+          gi += fdr * delx / xi;
+          gj -= fdr * delx / xj;
+        }
+        if (CONSERVE && AXISYM) {
+          gi *= 0.5 * (xi + xj);
+          gj = gi;
+        }
+        if (GENERAL && AXISYM) {
+          const double sx = xi + xj;
+          const double rsqm = sx * sx + dely * dely;
+          if (rsqm < cutsq_k) {
+            const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
+            const double gm = gs * fdrm * rsqm / (rsqm + etah2);
+            if (CONSERVE) {
+              // radius at the midpoint of the segment to the mirror image
+              const double gmr = gm * 0.5 * fabs(delx);
+              gi += gmr;
+              gj += gmr;
+            } else {
+              gi += gm + fdrm * sx / xi;
+              gj += gm + fdrm * sx / xj;
+            }
           }
         }
-      }
-      if (CONSERVE) {
-        const double c = 2.0 / (wsum[i] + wsum[j]);
-        gi *= c;
-        gj *= c;
-      }
+        if (CONSERVE) {
+          const double c = 2.0 / (wtilde[i] + wtilde[j]);
+          gi *= c;
+          gj *= c;
+        }
 
-      double li = lam_i[jtype], lj = li;
-      if (linear_i[jtype]) {
-        const double lami = mat[itype].conduction.lambda, lamj = mat[jtype].conduction.lambda;
-        const double r = sqrt(rsq);
-        li = interface_conductivity(InterfaceRule::LINEAR, lami, lamj, r, cut);
-        lj = interface_conductivity(InterfaceRule::LINEAR, lamj, lami, r, cut);
-      }
+        double li = lam_i[jtype], lj = li;
+        if (GENERAL && linear_i[jtype]) {
+          const double lami = mat[itype].conduction.lambda, lamj = mat[jtype].conduction.lambda;
+          const double r = sqrt(rsq);
+          li = interface_conductivity(InterfaceRule::LINEAR, lami, lamj, r, cut);
+          lj = interface_conductivity(InterfaceRule::LINEAR, lamj, lami, r, cut);
+        }
 
-      const double ai = li * vol[j] * gi, aj = lj * vol[i] * gj;
-      const double dtij = temp[j] - ti;
-      qi += ai * dtij;
-      ri += fabs(ai);
-      if (newton_pair || j < nlocal) {
-        qdot[j] -= aj * dtij;
-        qrate[j] += fabs(aj);
+        const double ai = li * area[j] * gi, aj = lj * area[i] * gj;
+        const double dtij = temp[j] - ti;
+        qi += ai * dtij;
+        ri += fabs(ai);
+        if (newton_pair || j < nlocal) {
+          q[j] -= aj * dtij;
+          qr[j] += fabs(aj);
+        }
+        if (STORE) {
+          weight[2 * jj] = ai;
+          weight[2 * jj + 1] = aj;
+        }
       }
-      if (STORE) {
-        weight[0] = ai;
-        weight[1] = aj;
-        weight += 2;
-      }
-    }
+    };
+    if ((AXISYM && xi < cut) || any_linear)
+      pairs(std::true_type());
+    else
+      pairs(std::false_type());
     qdot[i] += qi;
     qrate[i] += ri;
   }

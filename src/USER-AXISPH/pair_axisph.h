@@ -123,6 +123,8 @@ class PairAxisph : public Pair {
   void destroy_work_arrays();
   bool weights_current() const;
   void compute_weights();
+  template <int GENERAL, int MECH>
+  void weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *sums, int &ncontact);
   void invert_moments(double *l) const;
   template <int AXISYM, int CONSERVE, int STORE> void compute_heat();
   void apply_stencil();
