@@ -409,9 +409,8 @@ struct Viscosity {
                     double rhobar) const
   {
     const double vdotr = -(dvr * dr + dvz * dz);
-    if (vdotr >= 0.0) return 0.0;
     const double mu = h * vdotr / (dr * dr + dz * dz + eps * h * h);
-    return (alpha * cbar * mu - beta * mu * mu) * rhobar;
+    return (vdotr < 0.0) ? (alpha * cbar * mu - beta * mu * mu) * rhobar : 0.0;
   }
 };
 
@@ -420,6 +419,49 @@ inline void stress_dot(const double *sig, double gr, double gz, double &out_r, d
 {
   out_r = sig[1] * gr + sig[2] * gz;
   out_z = sig[2] * gr + sig[0] * gz;
+}
+
+// the momentum terms of atom a with atom b, or with b's mirror image (IMAGE), from
+// their rows of pairdata (PD_*): the kernel gradients as a and b see them, the pair
+// force per unit areas (r-weighted stresses and viscosity) and its viscous heat
+struct PairForce {
+  double gar, gaz, gbr, gbz, fr, fz, heat;
+};
+
+template <int AXISYM, int CONSERVE, int IMAGE>
+inline PairForce pair_force(const double *pa, const double *pb, double dr, double dz,
+                            double dvr, double dvz, double fdr, const Viscosity &viscosity)
+{
+  PairForce t;
+  const double wr = fdr * dr, wz = fdr * dz;
+  if (CONSERVE) {
+    // the gradients corrected by L of each atom; a mirror image has the reflected L
+    const double *la = pa + PD_L, *lb = pb + PD_L;
+    const double lrz = IMAGE ? -lb[2] : lb[2];
+    t.gar = la[0] * wr + la[2] * wz;
+    t.gaz = la[2] * wr + la[1] * wz;
+    t.gbr = lb[0] * wr + lrz * wz;
+    t.gbz = lrz * wr + lb[1] * wz;
+  } else {
+    t.gar = t.gbr = wr;
+    t.gaz = t.gbz = wz;
+  }
+  // the (r-weighted) stress of b as a sees it: a mirror image has the reflected shear
+  // stress and, in the r-weighted form, the radius -r_b
+  const double flip = (IMAGE && CONSERVE && AXISYM) ? -1.0 : 1.0;
+  const double sigb[3] = {flip * pb[PD_SIG], flip * pb[PD_SIG + 1],
+                          (IMAGE ? -flip : flip) * pb[PD_SIG + 2]};
+  double ar, az, br, bz;
+  stress_dot(pa + PD_SIG, t.gar, t.gaz, ar, az);
+  stress_dot(sigb, t.gbr, t.gbz, br, bz);
+  const double rbar = (CONSERVE && AXISYM) ? 0.5 * (pa[PD_R] + pb[PD_R]) : 1.0;
+  const double pi = rbar *
+      viscosity(dr, dz, dvr, dvz, 0.5 * (pa[PD_C] + pb[PD_C]), 0.5 * (pa[PD_RHO] + pb[PD_RHO]));
+  const double mgr = 0.5 * (t.gar + t.gbr), mgz = 0.5 * (t.gaz + t.gbz);
+  t.fr = ar + br + pi * mgr;
+  t.fz = az + bz + pi * mgz;
+  t.heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
+  return t;
 }
 }    // namespace
 
@@ -594,29 +636,6 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  // one side of an interaction: atom a with atom b or b's mirror image (image = 1) at
-  // r_a - r_b = (dr, dz), v_b - v_a = (dvr, dvz), from the rows of pairdata
-  auto corrected = [&](const double *row, int image, double wr, double wz, double &gr,
-                       double &gz) {
-    if (!CONSERVE) {
-      gr = wr;
-      gz = wz;
-      return;
-    }
-    const double *l = row + PD_L;
-    const double lrz = image ? -l[2] : l[2];
-    gr = l[0] * wr + lrz * wz;
-    gz = lrz * wr + l[1] * wz;
-  };
-  // the (r-weighted) stress of b as a sees it: a mirror image has the reflected shear
-  // stress and, in the r-weighted form, the radius -r_b
-  auto stress_of = [&](const double *row, int image, double *sig) {
-    const double flip = (image && CONSERVE && AXISYM) ? -1.0 : 1.0;
-    sig[0] = flip * row[PD_SIG];
-    sig[1] = flip * row[PD_SIG + 1];
-    sig[2] = (image ? -flip : flip) * row[PD_SIG + 2];
-  };
-
   // the interaction of a with b (or b's image), to both if both; a contact pair that
   // does not push the bodies apart does not interact (eq. 15)
   auto interact = [&](int a, int b, int image, double dr, double dz, double dvr, double dvz,
@@ -624,43 +643,27 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     const double *pa = pairdata[a], *pb = pairdata[b];
     // the kernel value itself is needed by contact pairs (eq. 16) and the artificial stress
     const double w = (is_contact || art_eps > 0.0) ? kernel.value(sqrt(dr * dr + dz * dz)) : 0.0;
-    const double wr = fdr * dr, wz = fdr * dz;
-    double gar, gaz, gbr, gbz;
-    corrected(pa, 0, wr, wz, gar, gaz);
-    corrected(pb, image, wr, wz, gbr, gbz);
+    const PairForce t = image
+        ? pair_force<AXISYM, CONSERVE, 1>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity)
+        : pair_force<AXISYM, CONSERVE, 0>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity);
 
     const bool need_force = FORCES || is_contact;
-    double fr = 0.0, fz = 0.0, heat = 0.0;
-    if (need_force) {
-      double siga[3], sigb[3];
-      stress_of(pa, 0, siga);
-      stress_of(pb, image, sigb);
-      double ar, az, br, bz;
-      stress_dot(siga, gar, gaz, ar, az);
-      stress_dot(sigb, gbr, gbz, br, bz);
-      const double rbar = (CONSERVE && AXISYM) ? 0.5 * (pa[PD_R] + pb[PD_R]) : 1.0;
-      const double pi = rbar * viscosity(dr, dz, dvr, dvz, 0.5 * (pa[PD_C] + pb[PD_C]),
-                                         0.5 * (pa[PD_RHO] + pb[PD_RHO]));
-      const double mgr = 0.5 * (gar + gbr), mgz = 0.5 * (gaz + gbz);
-      fr = ar + br + pi * mgr;
-      fz = az + bz + pi * mgz;
-      heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
-      if (art_eps > 0.0 && !is_contact) {
-        // repulsion of tensile pairs, f^n (R_a + R_b); its work is heat, like the viscosity's
-        const double fn = pow(w / art_wref, art_n);
-        const double ra = (CONSERVE && AXISYM) ? pa[PD_R] : 1.0;
-        const double rb = (CONSERVE && AXISYM) ? (image ? -pb[PD_R] : pb[PD_R]) : 1.0;
-        const double artb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
-        double cr, cz, dr2, dz2;
-        stress_dot(rart[a], gar, gaz, cr, cz);
-        stress_dot(artb, gbr, gbz, dr2, dz2);
-        const double tr = fn * (ra * cr + rb * dr2), tz = fn * (ra * cz + rb * dz2);
-        fr += tr;
-        fz += tz;
-        heat += 0.5 * (dvr * tr + dvz * tz);
-      }
-      if (is_contact && dr * fr + dz * fz <= 0.0) return;
+    double fr = t.fr, fz = t.fz, heat = t.heat;
+    if (need_force && art_eps > 0.0 && !is_contact) {
+      // repulsion of tensile pairs, f^n (R_a + R_b); its work is heat, like the viscosity's
+      const double fn = pow(w / art_wref, art_n);
+      const double ra = (CONSERVE && AXISYM) ? pa[PD_R] : 1.0;
+      const double rb = (CONSERVE && AXISYM) ? (image ? -pb[PD_R] : pb[PD_R]) : 1.0;
+      const double artb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
+      double cr, cz, dr2, dz2;
+      stress_dot(rart[a], t.gar, t.gaz, cr, cz);
+      stress_dot(artb, t.gbr, t.gbz, dr2, dz2);
+      const double tr = fn * (ra * cr + rb * dr2), tz = fn * (ra * cz + rb * dz2);
+      fr += tr;
+      fz += tz;
+      heat += 0.5 * (dvr * tr + dvz * tz);
     }
+    if (is_contact && dr * fr + dz * fz <= 0.0) return;
 
     // kinematics: own body in full, a compressed contact pair along its line only
     double kvr = dvr, kvz = dvz, slide = 0.0;
@@ -678,15 +681,15 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     double *sumb = msum[b];
     const double va = pa[PD_VOL], vb = pb[PD_VOL];
     if constexpr (!FORCES) {
-      suma[0] += vb * kvz * gaz;
-      suma[1] += vb * kvr * gar;
-      suma[2] += vb * kvz * gar;
-      suma[3] += vb * kvr * gaz;
+      suma[0] += vb * kvz * t.gaz;
+      suma[1] += vb * kvr * t.gar;
+      suma[2] += vb * kvz * t.gar;
+      suma[3] += vb * kvr * t.gaz;
       if (own_b) {
-        sumb[0] += va * kvz * gbz;
-        sumb[1] += va * kvr * gbr;
-        sumb[2] += va * kvz * gbr;
-        sumb[3] += va * kvr * gbz;
+        sumb[0] += va * kvz * t.gbz;
+        sumb[1] += va * kvr * t.gbr;
+        sumb[2] += va * kvz * t.gbr;
+        sumb[3] += va * kvr * t.gbz;
       }
       return;
     }
@@ -708,47 +711,52 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     }
   };
 
-  // the kinematics of pairs of one body come with the kernel sums (compute_weights):
-  // only the contact pairs are left, with kernel values from compute_weights
-  if constexpr (!FORCES) {
-    for (const ContactPair &c : contact_pairs) {
-      const int i = c.i, j = c.j;
-      const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
-      const double dvz = v[j][1] - v[i][1];
-      interact(i, j, 0, dr, dz, v[j][0] - v[i][0], dvz, 1, true, geometry[c.pair]);
-      const double sx = x[i][0] + x[j][0];
-      if (AXISYM && sx * sx + dz * dz < cutsq_k) {
-        const double fdrm = kernel.dwdr_over_r(sqrt(sx * sx + dz * dz));
-        const double mvr = -v[j][0] - v[i][0];
-        interact(i, j, 1, sx, dz, mvr, dvz, 1, false, fdrm);
-        if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 1, false, fdrm);
-      }
+  // the pairs of different bodies, recorded by compute_weights, with kernel derivatives
+  // from there: the kinematics of the pairs of one body come with the kernel sums
+  for (const ContactPair &c : contact_pairs) {
+    const int i = c.i, j = c.j;
+    const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
+    const double dvz = v[j][1] - v[i][1];
+    interact(i, j, 0, dr, dz, v[j][0] - v[i][0], dvz, 1, true, geometry[c.pair]);
+    const double sx = x[i][0] + x[j][0];
+    if (AXISYM && sx * sx + dz * dz < cutsq_k) {
+      const double fdrm = kernel.dwdr_over_r(sqrt(sx * sx + dz * dz));
+      const double mvr = -v[j][0] - v[i][0];
+      interact(i, j, 1, sx, dz, mvr, dvz, 1, false, fdrm);
+      if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 1, false, fdrm);
     }
-    return;
   }
+  if constexpr (!FORCES) return;
 
+  // the pairs of one body: rows next to the axis (mirror images) or with the artificial
+  // stress pair by pair, the others in a loop the compiler vectorises
   const double *geom = geometry.data();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
+    const int *contact_i = contact[type[i]];
     const double xi = x[i][0], yi = x[i][1];
     const double vri = v[i][0], vzi = v[i][1];
-
-    // the particle's own mirror image
-    if (AXISYM && 2.0 * xi < cut) {
-      interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false, kernel.dwdr_over_r(2.0 * xi));
-    }
-
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++, geom += NGEOM) {
+    const double *fdr_of = geom;
+    geom += NGEOM * jnum;
+
+    if ((!AXISYM || xi >= cut) && art_eps == 0.0) {
+      own_body_forces<AXISYM, CONSERVE>(i, jnum, jlist, fdr_of);
+      continue;
+    }
+
+    // the particle's own mirror image
+    if (AXISYM && 2.0 * xi < cut)
+      interact(i, i, 1, 2.0 * xi, 0.0, -2.0 * vri, 0.0, 0, false, kernel.dwdr_over_r(2.0 * xi));
+
+    for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double xj = x[j][0];
       const double dr = xi - xj, dz = yi - x[j][1];
-      if (dr * dr + dz * dz >= cutsq_k) continue;
-      const int is_contact = contact[itype][type[j]];
+      if (dr * dr + dz * dz >= cutsq_k || contact_i[type[j]]) continue;
       const double dvz = v[j][1] - vzi;
-      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, is_contact, true, geom[0]);
+      interact(i, j, 0, dr, dz, v[j][0] - vri, dvz, 0, true, fdr_of[NGEOM * jj]);
 
       // mirror images: of j seen by i and of i seen by j, with v_r reversed
       if (AXISYM) {
@@ -757,13 +765,60 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
         if (rsqm < cutsq_k) {
           const double fdrm = kernel.dwdr_over_r(sqrt(rsqm));
           const double mvr = -v[j][0] - vri;
-          interact(i, j, 1, sx, dz, mvr, dvz, is_contact, false, fdrm);
-          if (newton_pair || j < nlocal)
-            interact(j, i, 1, sx, -dz, mvr, -dvz, is_contact, false, fdrm);
+          interact(i, j, 1, sx, dz, mvr, dvz, 0, false, fdrm);
+          if (newton_pair || j < nlocal) interact(j, i, 1, sx, -dz, mvr, -dvz, 0, false, fdrm);
         }
       }
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the momentum sums of atom i with the atoms of its own body (direct pairs,
+   no artificial stress), added to both atoms: the body of mechanics_pairs
+   for the atoms away from the axis, without branches, so that the compiler
+   vectorises it; a listed pair beyond the support or with another body gets
+   a zero kernel gradient and adds zeros
+------------------------------------------------------------------------- */
+
+template <int AXISYM, int CONSERVE>
+void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of)
+{
+  const double *x = atom->x[0];
+  const double *v = atom->v[0];
+  const int *type = atom->type;
+  const int *contact_i = contact[type[i]];
+  const double *pd = pairdata[0];
+  double *sums = msum[0];
+  const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
+  const Viscosity viscosity{av_alpha, av_beta, av_eps, kernel.h};
+  const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
+  const double *pa = pd + NPD * i;
+  const double va = pa[PD_VOL];
+
+  double fz = 0.0, fr = 0.0, heat = 0.0;
+#pragma omp simd reduction(+ : fz, fr, heat)
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
+    const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
+    const double fdr = contact_i[type[j]] ? 0.0 : fdr_of[NGEOM * jj];
+    const double *pb = pd + NPD * j;
+    const PairForce t = pair_force<AXISYM, CONSERVE, 0>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity);
+    const double vb = pb[PD_VOL];
+    fz += vb * t.fz;
+    fr += vb * t.fr;
+    heat += vb * t.heat;
+    const double so = (j < nown) ? va : 0.0;
+    const int row = NSUM * j;
+    sums[row + 4] -= so * t.fz;
+    sums[row + 5] -= so * t.fr;
+    sums[row + 6] += so * t.heat;
+  }
+  double *sum_i = sums + NSUM * i;
+  sum_i[4] += fz;
+  sum_i[5] += fr;
+  sum_i[6] += heat;
 }
 
 /* ----------------------------------------------------------------------
@@ -1107,7 +1162,7 @@ template <int AXISYM, int CONSERVE, int STORE> void PairAxisph::compute_heat()
   }
   double *weights = stencil.data();
   const double *geometry_i = geometry.data();
-  const double *xf = x[0];
+  const double *xf = (nall > 0) ? x[0] : nullptr;
   const double *area = vol, *wtilde = wsum;
   double *q = qdot, *qr = qrate;
   bool any_linear = false;

@@ -134,6 +134,8 @@ class PairAxisph : public Pair {
   void compute_kinematics();
   void compute_forces();
   template <int AXISYM, int CONSERVE, int FORCES> void mechanics_pairs();
+  template <int AXISYM, int CONSERVE>
+  void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of);
   void finish_forces();
   void communicate(double *array, bool reverse, int stride = 1);
 };
