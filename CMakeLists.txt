@@ -41,13 +41,23 @@ target_compile_definitions(axisphplugin PRIVATE
   LAMMPS_SMALLBIG
   AXISPH_VERSION="${PROJECT_VERSION}"
   AXISPH_LAMMPS_VERSION="${AXISPH_LAMMPS_VERSION}")
-target_compile_options(axisphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fopenmp-simd -fno-math-errno)
+target_compile_options(axisphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# the pair loops carry "omp simd" directives (no threads); sqrt without errno lets the
+# compiler vectorise the loops that take square roots
+include(CheckCXXCompilerFlag)
+foreach(flag -fopenmp-simd -fno-math-errno)
+  string(MAKE_C_IDENTIFIER "AXISPH_HAS${flag}" have_flag)
+  check_cxx_compiler_flag(${flag} ${have_flag})
+  if(${have_flag})
+    target_compile_options(axisphplugin PRIVATE ${flag})
+  endif()
+endforeach()
 
 # the plugin is compiled on the machine that runs it (pip install builds it from source):
 # use that CPU's instruction set (measured 8 % faster on the lattice benchmark)
 option(AXISPH_NATIVE "Compile for the instruction set of the build machine" ON)
 if(AXISPH_NATIVE)
-  include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native AXISPH_HAS_MARCH_NATIVE)
   if(AXISPH_HAS_MARCH_NATIVE)
     target_compile_options(axisphplugin PRIVATE -march=native)

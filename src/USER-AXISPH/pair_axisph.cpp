@@ -429,19 +429,20 @@ struct PairForce {
 };
 
 template <int AXISYM, int CONSERVE, int IMAGE>
-inline PairForce pair_force(const double *pa, const double *pb, double dr, double dz,
-                            double dvr, double dvz, double fdr, const Viscosity &viscosity)
+inline PairForce pair_force(const double *pd, int a, int b, double dr, double dz, double dvr,
+                            double dvz, double fdr, const Viscosity &viscosity)
 {
+  // the rows as pd + NPD a + column, a form the compiler turns into gathers
+  const int pa = NPD * a, pb = NPD * b;
   PairForce t;
   const double wr = fdr * dr, wz = fdr * dz;
   if (CONSERVE) {
     // the gradients corrected by L of each atom; a mirror image has the reflected L
-    const double *la = pa + PD_L, *lb = pb + PD_L;
-    const double lrz = IMAGE ? -lb[2] : lb[2];
-    t.gar = la[0] * wr + la[2] * wz;
-    t.gaz = la[2] * wr + la[1] * wz;
-    t.gbr = lb[0] * wr + lrz * wz;
-    t.gbz = lrz * wr + lb[1] * wz;
+    const double lrz = IMAGE ? -pd[pb + PD_L + 2] : pd[pb + PD_L + 2];
+    t.gar = pd[pa + PD_L] * wr + pd[pa + PD_L + 2] * wz;
+    t.gaz = pd[pa + PD_L + 2] * wr + pd[pa + PD_L + 1] * wz;
+    t.gbr = pd[pb + PD_L] * wr + lrz * wz;
+    t.gbz = lrz * wr + pd[pb + PD_L + 1] * wz;
   } else {
     t.gar = t.gbr = wr;
     t.gaz = t.gbz = wz;
@@ -449,14 +450,16 @@ inline PairForce pair_force(const double *pa, const double *pb, double dr, doubl
   // the (r-weighted) stress of b as a sees it: a mirror image has the reflected shear
   // stress and, in the r-weighted form, the radius -r_b
   const double flip = (IMAGE && CONSERVE && AXISYM) ? -1.0 : 1.0;
-  const double sigb[3] = {flip * pb[PD_SIG], flip * pb[PD_SIG + 1],
-                          (IMAGE ? -flip : flip) * pb[PD_SIG + 2]};
-  double ar, az, br, bz;
-  stress_dot(pa + PD_SIG, t.gar, t.gaz, ar, az);
-  stress_dot(sigb, t.gbr, t.gbz, br, bz);
-  const double rbar = (CONSERVE && AXISYM) ? 0.5 * (pa[PD_R] + pb[PD_R]) : 1.0;
+  const double szz_b = flip * pd[pb + PD_SIG], srr_b = flip * pd[pb + PD_SIG + 1];
+  const double szr_b = (IMAGE ? -flip : flip) * pd[pb + PD_SIG + 2];
+  const double ar = pd[pa + PD_SIG + 1] * t.gar + pd[pa + PD_SIG + 2] * t.gaz;
+  const double az = pd[pa + PD_SIG + 2] * t.gar + pd[pa + PD_SIG] * t.gaz;
+  const double br = srr_b * t.gbr + szr_b * t.gbz;
+  const double bz = szr_b * t.gbr + szz_b * t.gbz;
+  const double rbar = (CONSERVE && AXISYM) ? 0.5 * (pd[pa + PD_R] + pd[pb + PD_R]) : 1.0;
   const double pi = rbar *
-      viscosity(dr, dz, dvr, dvz, 0.5 * (pa[PD_C] + pb[PD_C]), 0.5 * (pa[PD_RHO] + pb[PD_RHO]));
+      viscosity(dr, dz, dvr, dvz, 0.5 * (pd[pa + PD_C] + pd[pb + PD_C]),
+                0.5 * (pd[pa + PD_RHO] + pd[pb + PD_RHO]));
   const double mgr = 0.5 * (t.gar + t.gbr), mgz = 0.5 * (t.gaz + t.gbz);
   t.fr = ar + br + pi * mgr;
   t.fz = az + bz + pi * mgz;
@@ -644,8 +647,8 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     // the kernel value itself is needed by contact pairs (eq. 16) and the artificial stress
     const double w = (is_contact || art_eps > 0.0) ? kernel.value(sqrt(dr * dr + dz * dz)) : 0.0;
     const PairForce t = image
-        ? pair_force<AXISYM, CONSERVE, 1>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity)
-        : pair_force<AXISYM, CONSERVE, 0>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity);
+        ? pair_force<AXISYM, CONSERVE, 1>(pairdata[0], a, b, dr, dz, dvr, dvz, fdr, viscosity)
+        : pair_force<AXISYM, CONSERVE, 0>(pairdata[0], a, b, dr, dz, dvr, dvz, fdr, viscosity);
 
     const bool need_force = FORCES || is_contact;
     double fr = t.fr, fz = t.fz, heat = t.heat;
@@ -793,8 +796,7 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   const Viscosity viscosity{av_alpha, av_beta, av_eps, kernel.h};
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
-  const double *pa = pd + NPD * i;
-  const double va = pa[PD_VOL];
+  const double va = pd[NPD * i + PD_VOL];
 
   double fz = 0.0, fr = 0.0, heat = 0.0;
 #pragma omp simd reduction(+ : fz, fr, heat)
@@ -803,9 +805,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
     const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
     const double fdr = contact_i[type[j]] ? 0.0 : fdr_of[NGEOM * jj];
-    const double *pb = pd + NPD * j;
-    const PairForce t = pair_force<AXISYM, CONSERVE, 0>(pa, pb, dr, dz, dvr, dvz, fdr, viscosity);
-    const double vb = pb[PD_VOL];
+    const PairForce t = pair_force<AXISYM, CONSERVE, 0>(pd, i, j, dr, dz, dvr, dvz, fdr, viscosity);
+    const double vb = pd[NPD * j + PD_VOL];
     fz += vb * t.fz;
     fr += vb * t.fr;
     heat += vb * t.heat;
