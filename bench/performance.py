@@ -218,6 +218,17 @@ def level8(work: Path, nprocs: int = 2):
 
 
 def ladder():
+    """The ladder runs (with conduction) found in the example's output folder; levels
+    whose output is not here keep the rows saved in docs/data/performance.json."""
+    saved_path = ROOT / "docs" / "data" / "performance.json"
+    saved = json.loads(saved_path.read_text())["ladder"] if saved_path.exists() else []
+    found = {r["level"]: {**r, "saved": True} for r in saved}
+    for r in _ladder_outputs():
+        found[r["level"]] = r
+    return [found[k] for k in sorted(found)]
+
+
+def _ladder_outputs():
     rows = []
     for path in sorted(LADDER.glob("M2-level[0-9]/key_numbers.json")):
         info = json.loads(path.read_text())
@@ -230,15 +241,21 @@ def ladder():
         growth = (float(loops[-1][0]) / int(loops[-1][2])) / (float(loops[0][0]) / int(loops[0][2]))
         rows.append(dict(level=info["level"], n=info["n"], wall=info["wall"], steps=steps,
                          seconds=seconds, per_step=seconds / steps, nprocs=info["nprocs"],
-                         growth=growth))
-    return sorted(rows, key=lambda r: r["level"])
+                         growth=growth, saved=False))
+    return rows
+
+
+def growth_after_contact(rows):
+    """Mean cost of a step after contact over a step before it, levels 5-7."""
+    fine = [r["growth"] for r in rows if 5 <= r["level"] <= 7]
+    return float(np.mean(fine)) if fine else 1.0
 
 
 def plot_growth(rows, l8):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     n = np.array([r["n"] for r in rows], dtype=float)
     per = np.array([r["per_step"] for r in rows])
-    axes[0].loglog(n, per, "o-", label="measured (2 ranks)")
+    axes[0].loglog(n, per, "o-", label="measured, 40 ns runs (2 ranks)")
     if l8:
         axes[0].loglog([l8["atoms"]], [l8["per_step"]], "s", label="level 8, first steps")
     axes[0].loglog(n, per[-1] * n / n[-1], "k--", lw=0.8, label="linear in n")
@@ -248,9 +265,9 @@ def plot_growth(rows, l8):
     axes[0].grid(True, which="both", alpha=0.3)
     levels = [r["level"] for r in rows]
     axes[1].semilogy(levels, [r["wall"] for r in rows], "o-", label="measured")
-    if l8:
-        growth = float(np.mean([r["growth"] for r in rows if r["level"] >= 5]))
-        axes[1].semilogy([8], [growth * l8["estimated_wall"]], "s", label="level 8, estimated")
+    if l8 and not any(r["level"] == 8 for r in rows):
+        axes[1].semilogy([8], [growth_after_contact(rows) * l8["estimated_wall"]], "s",
+                         label="level 8, estimated")
     axes[1].set_xlabel("level")
     axes[1].set_ylabel("wall time of the 40 ns run (s)")
     axes[1].legend(fontsize=8)
@@ -306,22 +323,31 @@ def write_doc(args, lattice, scaling, l8, rows):
         f"Parallel efficiency on 2 ranks: {s['efficiency']:.2f}.",
         "",
     ]
+    measured8 = next((r for r in rows if r["level"] == 8), None)
+    growth = growth_after_contact(rows)
     if l8:
-        fine = [r for r in rows if r["level"] >= 5]
-        growth = float(np.mean([r["growth"] for r in fine])) if fine else 1.0
         lines += [
             "## Level 8 (the paper's finest, 368 178 particles in the paper)",
             "",
             f"{l8['atoms']} particles on {l8['nprocs']} ranks: {l8['per_step']:.3f} s per step "
-            f"in the first steps, time step {l8['dt']:.3g} s, so the 40 ns run takes about "
-            f"{l8['estimated_steps']:.0f} steps. At the first steps' cost that is "
-            f"{l8['estimated_wall'] / 60:.0f} minutes; over the ladder runs of levels "
-            f"{', '.join(str(r['level']) for r in fine)} the average step after contact cost "
-            f"{growth:.2f} times a step before it (the neighbour lists grow as the particle "
-            f"flattens), so the full run would take about "
-            f"{growth * l8['estimated_wall'] / 60:.0f} minutes (an estimate from measured "
-            "steps, not a full run). Memory: "
-            f"LAMMPS counts {l8['bytes_per_particle']:.0f} bytes per particle "
+            f"in the first steps (this run), time step {l8['dt']:.3g} s, so the 40 ns run "
+            f"takes about {l8['estimated_steps']:.0f} steps: {l8['estimated_wall'] / 60:.0f} "
+            "minutes at the first steps' cost, "
+            f"{growth * l8['estimated_wall'] / 60:.0f} minutes with the growth of the step "
+            f"cost after contact seen at levels 5-7 ({growth:.2f} times a step before it: the "
+            "neighbour lists grow as the particle flattens).",
+            "",
+        ]
+        if measured8:
+            lines += [
+                "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
+                f"{'an earlier build' if measured8['saved'] else 'the build measured here'}): "
+                f"{measured8['steps']} steps in {measured8['wall'] / 60:.1f} minutes "
+                f"({1e3 * measured8['per_step']:.0f} ms per step on average).",
+                "",
+            ]
+        lines += [
+            f"Memory: LAMMPS counts {l8['bytes_per_particle']:.0f} bytes per particle "
             f"({l8['bytes_per_particle'] * l8['atoms'] / l8['nprocs'] / 2 ** 20:.0f} MB per "
             f"rank on average, {l8['memory_rank_mb']:.0f} MB on the largest rank); the "
             f"largest process peaked at {l8['peak_rss_mb']:.0f} MB resident: far below the "
@@ -331,9 +357,13 @@ def write_doc(args, lattice, scaling, l8, rows):
     full = next(r for r in lattice if r["name"].startswith("axisph full"))
     mech = next(r for r in lattice if r["name"].startswith("axisph mechanics"))
     heat = next(r for r in lattice if r["name"].startswith("axisph heat"))
-    ladder_wall = sum(r["wall"] for r in rows)
-    l8_wall = (float(np.mean([r["growth"] for r in rows if r["level"] >= 5]))
-               * l8["estimated_wall"]) if l8 else float("nan")
+    coarse = [r for r in rows if r["level"] <= 7]
+    ladder_wall = sum(r["wall"] for r in coarse)
+    if measured8:
+        l8_wall, l8_how = measured8["wall"], "measured, full run"
+    else:
+        l8_wall = growth * l8["estimated_wall"] if l8 else float("nan")
+        l8_how = "estimate"
 
     def verdict(ok):
         return "met" if ok else "missed"
@@ -351,42 +381,67 @@ def write_doc(args, lattice, scaling, l8, rows):
          verdict(mech[1]["rate"] > full[1]["rate"])),
         ("2 ranks >= 90 % parallel efficiency (impact)", f"{s['efficiency']:.2f}",
          verdict(s["efficiency"] >= 0.9)),
-        ("level 8 to 40 ns in < 30 min", f"about {l8_wall / 60:.0f} min (estimate)",
+        ("level 8 to 40 ns in < 30 min", f"{l8_wall / 60:.0f} min ({l8_how})",
          verdict(l8_wall < 1800)),
         ("the whole ladder with conduction in < 60 min",
-         f"levels 1-{rows[-1]['level']}: {ladder_wall / 60:.0f} min, plus level 8",
-         verdict(ladder_wall + (l8_wall if l8 else 0.0) < 3600)),
+         f"levels 1-{coarse[-1]['level']}: {ladder_wall / 60:.0f} min, plus level 8: "
+         f"{(ladder_wall + l8_wall) / 60:.0f} min",
+         verdict(ladder_wall + l8_wall < 3600)),
     ]
     lines += ["## Performance goals", "", "| goal | measured | |", "|---|---|---|"]
     lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
     lines += [
         "",
         "Contact costs a single body nothing by construction: the strain rates of pairs of "
-        "one body are summed with the kernel sums, and the one extra pass, over the contact "
-        "pairs only (recorded while the kernel sums run), is skipped when no two types are in "
-        "contact. Not built: an /omp variant (the half-list loops scatter into both atoms of "
-        "a pair; threads would need per-thread force arrays or a full list, and 2 MPI ranks "
-        "already share this machine's 2 cores). The plugin is compiled for the build "
-        "machine's CPU (-march=native, CMake option AXISPH_NATIVE; compare a build with "
-        "-DAXISPH_NATIVE=OFF by hand: here it was faster on one rank and about as fast on two, "
-        "where memory traffic limits both). The parallel efficiency varies between runs of this "
-        "script by about 0.1 on this machine.",
+        "one body are summed with the kernel sums, and the contact pairs (recorded while the "
+        "kernel sums run) have passes of their own, skipped when no two types are in contact.",
+        "",
+        "How the pair loops are built: three passes over the half neighbour list per step "
+        "(kernel sums with the moment matrices and velocity gradients; conduction; momentum), "
+        "each a loop over the neighbours of one atom that the compiler vectorises (`omp simd` "
+        "directives, no threads): no branches in the loop body (a listed pair beyond the "
+        "support has a zero kernel, a pair with another body a zero gradient in the momentum "
+        "pass), the reductions of atom i in locals, the partner's sums scattered by index "
+        "(gathers and scatters of AVX2/AVX-512). Atoms within the support of the axis, whose "
+        "pairs have mirror images, and runs with the artificial stress take the same pairs "
+        "one by one; the contact pairs go through their own loop. The kernel derivative of "
+        "each listed pair is cached by the first pass for the other two. Profile of the "
+        "level-5 impact on 1 rank (this build; `perf record -F 999 lmp -in "
+        "examples/cold-spray-al-ti/in.impact -var level 5 -var tend 2e-9 -var tdump 2e-9`, "
+        "`perf report --sort symbol`): kernel-sum pass 32 %, momentum pass "
+        "23 %, conduction pass 12 %, neighbour-list builds 8 %, the per-atom updates "
+        "(pressure, Jaumann rate and return map, Johnson-Cook, time step) together about "
+        "12 %. The vectorised loops are limited by their gathers and scatters (about 20 to "
+        "30 per pair), not by arithmetic; a build tuned without gathers (-mtune=generic) was "
+        "15 % slower, 512-bit vectors about 5 % slower (about 27 neighbours per atom fill "
+        "few 8-wide vectors).",
+        "",
+        "Not built: an /omp variant (the half-list loops scatter into both atoms of a pair; "
+        "threads would need per-thread force arrays or a full list, and 2 MPI ranks already "
+        "share this machine's 2 cores). The plugin is compiled for the build machine's CPU "
+        "(-march=native, CMake option AXISPH_NATIVE). The parallel efficiency varies between "
+        "runs of this script by about 0.1 on this machine, single timings by up to 30 %: the "
+        "throughputs are the best of the repeats.",
         "",
     ]
     lines += [
         "## Cost growth over the ladder",
         "",
-        "| level | particles | steps | loop time (s) | time per step (ms) |",
-        "|---|---|---|---|---|",
+        "| level | particles | steps | loop time (s) | time per step (ms) | build |",
+        "|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(f"| {r['level']} | {r['n']} | {r['steps']} | {r['seconds']:.0f} | "
-                     f"{1e3 * r['per_step']:.1f} |")
+                     f"{1e3 * r['per_step']:.1f} | "
+                     f"{'earlier (saved row)' if r.get('saved') else 'this one'} |")
     lines += [
         "",
-        "(From the ladder runs of `python bench/impact_ladder.py`, 2 ranks, earlier builds: "
-        "their times are as measured then; the level-7 run shared the machine with other jobs "
-        "for part of its 51 minutes, which raises its time per step.)",
+        "(The 40 ns runs of `python bench/impact_ladder.py` (levels 1-7) and of "
+        "`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, 2 ranks, with "
+        "conduction. Rows marked 'earlier' are kept from docs/data/performance.json: they "
+        "were measured with builds before the vectorised pair loops and are as measured "
+        "then; the level-7 run shared the machine with other jobs for part of its 51 "
+        "minutes, which raises its time per step.)",
         "",
         "![cost growth](figures/perf_cost_growth.png)",
         "",
