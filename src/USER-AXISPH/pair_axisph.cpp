@@ -5,6 +5,10 @@
    x is the radius r and y the axial coordinate z.  In axisymmetric mode
    every pair near the axis also interacts with the mirror image of its
    partner across r = 0, which removes the kernel deficiency there.
+
+   The loops over the neighbours of one atom are "omp simd" loops: the
+   partners in one neighbour list are distinct atoms, so the scatter of a
+   pair's terms to its partner never meets another lane's.
 ------------------------------------------------------------------------- */
 
 #include "pair_axisph.h"
