@@ -232,6 +232,8 @@ def _ladder_outputs():
     rows = []
     for path in sorted(LADDER.glob("M2-level[0-9]/key_numbers.json")):
         info = json.loads(path.read_text())
+        if info.get("stopped"):
+            continue    # a run that did not reach 40 ns (level 8: docs/data/level8-full-run.json)
         log = (path.parent / "log.txt").read_text()
         loops = LOOP.findall(log)
         steps = sum(int(x[2]) for x in loops)
@@ -338,6 +340,27 @@ def write_doc(args, lattice, scaling, l8, rows):
             "neighbour lists grow as the particle flattens).",
             "",
         ]
+        full = ROOT / "docs" / "data" / "level8-full-run.json"
+        if full.exists():
+            run = json.loads(full.read_text())
+            per_step = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"])
+            steps40 = 40e-9 / run["time_step_s"]
+            lines += [
+                f"The full run (`{run['command']}`, commit {run['commit']}, {run['date']}) "
+                f"stopped after {run['wall_s'] / 60:.1f} minutes, at "
+                f"{run['time_after_contact_ns']:.1f} ns after contact (step "
+                f"{run['steps_after_contact']} after contact), on the density check: "
+                f"'{run['stopped']}'. In the last dump before (20 ns) that atom is "
+                f"{run['atom_at_20ns']}. Up to there a step cost {per_step:.3f} s on "
+                f"average; the 40 ns (about {steps40:.0f} steps of {run['time_step_s']:.3g} s) "
+                f"would take about {per_step * steps40 / 60:.0f} minutes at that cost. The "
+                "jet is the one of the level-7 run (236 particles beyond the plate rim at 40 ns, "
+                "docs/results-impact.md) and of the sphere on a rigid wall at 0.1 um "
+                "(docs/verification-mechanics.md); at level 8 its tip thins until a particle "
+                "separates. Not pursued here: a wider density range (fix axisph rhoratio) or a "
+                "larger qmin would let such a particle go on.",
+                "",
+            ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
@@ -359,8 +382,15 @@ def write_doc(args, lattice, scaling, l8, rows):
     heat = next(r for r in lattice if r["name"].startswith("axisph heat"))
     coarse = [r for r in rows if r["level"] <= 7]
     ladder_wall = sum(r["wall"] for r in coarse)
+    full8 = ROOT / "docs" / "data" / "level8-full-run.json"
     if measured8:
         l8_wall, l8_how = measured8["wall"], "measured, full run"
+    elif full8.exists():
+        run = json.loads(full8.read_text())
+        l8_wall = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
+            40e-9 / run["time_step_s"])
+        l8_how = (f"the full run stopped at {run['time_after_contact_ns']:.0f} ns after "
+                  f"{run['wall_s'] / 60:.0f} min; extrapolated at its cost per step")
     else:
         l8_wall = growth * l8["estimated_wall"] if l8 else float("nan")
         l8_how = "estimate"

@@ -1,10 +1,12 @@
 """Run the Al-on-Ti impact (cases M1, M2) and report the paper's key numbers and figures.
 
     python examples/cold-spray-al-ti/run.py [--level 3] [--case M2] [--conduction yes]
-                                            [--np 2] [--out DIR]
+                                            [--np 2] [--out DIR] [--analyse]
 
 Writes the dumps, the figures (paper Figs. 6-9 as PNG) and key_numbers.txt to DIR
-(default examples/cold-spray-al-ti/output/<case>-level<level>[-nocond]).
+(default examples/cold-spray-al-ti/output/<case>-level<level>[-nocond]). --analyse
+evaluates the dump and log already in DIR without running; of a run that stopped after
+20 ns it gives the numbers up to 20 ns and the energy change up to the stop.
 """
 
 from __future__ import annotations
@@ -104,6 +106,8 @@ def main() -> None:
     parser.add_argument("--out", type=Path)
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                         help="extra deck variable (e.g. alpha=2)")
+    parser.add_argument("--analyse", action="store_true",
+                        help="do not run: evaluate the dump and log.txt already in DIR")
     args = parser.parse_args()
     tag = f"{args.case}-level{args.level}" + ("" if args.conduction == "yes" else "-nocond")
     out = args.out or HERE / "output" / tag
@@ -112,27 +116,42 @@ def main() -> None:
     variables = dict(level=args.level, case=args.case, conduction=args.conduction,
                      dump="impact.dump")
     variables.update(dict(item.split("=", 1) for item in args.var))
-    result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
-    (out / "log.txt").write_text(result.output)
-    if result.returncode != 0 or result.error:
-        raise SystemExit(f"the impact run failed:\n{result.output[-3000:]}")
-    log = parse_log(result.output)
+    stopped = ""
+    if args.analyse:
+        output, wall = (out / "log.txt").read_text(), float("nan")
+        errors = [line for line in output.splitlines() if line.startswith("ERROR")]
+        stopped = errors[0] if errors else ""
+    else:
+        result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
+        (out / "log.txt").write_text(result.output)
+        if result.returncode != 0 or result.error:
+            raise SystemExit(f"the impact run failed after {result.wall:.1f} s:\n"
+                             f"{result.output[-3000:]}\n(evaluate what it reached with "
+                             "--analyse)")
+        output, wall = result.output, result.wall
+    log = parse_log(output)
     frames = read_dump(out / "impact.dump")
+    if frames[-1].time < log["t0"] + 19.9e-9:
+        raise SystemExit("the run did not reach 20 ns after contact: no key numbers")
     numbers = key_numbers(frames, log)
-    figures(frames, log, out, tag)
+    if not stopped:
+        figures(frames, log, out, tag)
 
     lines = [f"{tag}: {log['n_al']} Al + {log['n_ti']} Ti particles, spacing "
-             f"{log['dx'] * 1e6:.4g} um, {args.np} rank(s), wall time {result.wall:.1f} s",
+             f"{log['dx'] * 1e6:.4g} um, {args.np} rank(s), wall time {wall:.1f} s",
              f"{'quantity':36s} {'axisph':>12s}   paper"]
+    if stopped:
+        lines.insert(1, f"stopped: {stopped}")
     for key, value in numbers.values.items():
         lines.append(f"{key:36s} {value:12.4g}   {PAPER.get(key) or ''}")
     text = "\n".join(lines)
     print(text)
     (out / "key_numbers.txt").write_text(text + "\n")
     (out / "key_numbers.json").write_text(json.dumps(
-        dict(numbers.values, wall=result.wall, level=args.level, case=args.case,
+        dict(numbers.values, wall=wall, level=args.level, case=args.case, stopped=stopped,
              conduction=args.conduction, n=log["n_al"] + log["n_ti"], nprocs=args.np), indent=1))
-    print(f"figures written to {out}")
+    if not stopped:
+        print(f"figures written to {out}")
 
 
 if __name__ == "__main__":

@@ -131,6 +131,14 @@ def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
                                            / np.mean(f20["f_sph[8]"][rest]))
 
     last = frames[-1]
+    ke0 = thermo.kinetic[0]
+    out["energy_error_of_KE0"] = float((thermo.total[-1] - thermo.total[0]) / ke0)
+    out["t_end_ns"] = float((last.time - t0) * 1e9)
+    if last.time < t0 + 39.9e-9:
+        # a run that stopped early: only the numbers up to 20 ns and the energy so far (the
+        # end of the plastic flow is not known)
+        del out["plastic_flow_stops_ns"]
+        return KeyNumbers(out)
     ti = last["type"] == TI
     al_last = last["type"] == AL
     # heating of the plate over its initial temperature (the median at first contact)
@@ -153,9 +161,6 @@ def key_numbers(frames: List[Frame], log: Dict[str, object]) -> KeyNumbers:
             depth = max(depth, float(last["y"][sel].max() - last["y"][k]))
     out["max_penetration_dx"] = depth / dx
 
-    ke0 = thermo.kinetic[0]
-    out["energy_error_of_KE0"] = float((thermo.total[-1] - thermo.total[0]) / ke0)
-    out["t_end_ns"] = float((last.time - t0) * 1e9)
     # heat put in by the artificial viscosity and by sliding at the interface, over the
     # kinetic energy at first contact (the rest is plastic work and stored energy)
     out["viscous_heat_of_KE0"] = log["viscous_share"]
