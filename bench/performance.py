@@ -454,6 +454,29 @@ def write_doc(args, lattice, scaling, l8, rows):
         "throughputs are the best of the repeats.",
         "",
     ]
+    compare = ROOT / "docs" / "data" / "compare-builds.json"
+    if compare.exists():
+        c = json.loads(compare.read_text())
+        lines += [
+            "## This build against the one before the vectorised pair loops",
+            "",
+            f"`{c['command']}` (the working tree at {c['head']} against {c['base']}, runs "
+            f"alternating between the two builds, best of {c['repeat']}, 1 rank):",
+            "",
+            f"| scene | loop time {c['base']} (s) | loop time {c['head']} (s) | speed-up |",
+            "|---|---|---|---|",
+        ]
+        lines += [f"| {r['scene']} | {r['base']:.3f} | {r['head']:.3f} | "
+                  f"{r['base'] / r['head']:.2f} |" for r in c["rows"]]
+        lines += [
+            "",
+            "The heat-only scene does not move, so its steps reuse stored pair weights "
+            "(unchanged). At level 8 on 2 ranks the first steps cost 0.200 s against 0.218 s "
+            "with the earlier build (this page's earlier run, in the history of "
+            "docs/data/performance.json): a problem of that size waits on memory more than "
+            "on the arithmetic the vectorised loops save.",
+            "",
+        ]
     lines += [
         "## Cost growth over the ladder",
         "",
