@@ -357,10 +357,14 @@ def write_doc(args, lattice, scaling, l8, rows):
                 "jet is the one of the level-7 run (236 particles beyond the plate rim at 40 ns, "
                 "docs/results-impact.md) and of the sphere on a rigid wall at 0.1 um "
                 "(docs/verification-mechanics.md); at level 8 its tip thins until a particle "
-                "separates. Not pursued here: a wider density range (fix axisph rhoratio) or a "
-                "larger qmin would let such a particle go on.",
+                "separates.",
                 "",
             ]
+            if "resumed" in run:
+                lines += [run["resumed"] + ": the density check caught a real instability of "
+                          "the jet tip, not a state that a wider check would let pass. Not "
+                          "tried: a larger qmin (bounded gradient correction) or more artificial "
+                          "stress in the jet.", ""]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
