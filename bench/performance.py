@@ -362,9 +362,9 @@ def write_doc(args, lattice, scaling, l8, rows):
             ]
             if "resumed" in run:
                 lines += [run["resumed"] + ": the density check caught a real instability of "
-                          "the jet tip, not a state that a wider check would let pass. Not "
-                          "tried: a larger qmin (bounded gradient correction) or more artificial "
-                          "stress in the jet.", ""]
+                          "the jet tip, not a state that a wider check would let pass. "
+                          + run.get("resumed_qmin", "") + ". Not tried: the artificial stress "
+                          "in the jet, or removing particles that leave their body.", ""]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
