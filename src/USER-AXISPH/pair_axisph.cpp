@@ -54,7 +54,7 @@ static constexpr int NGEOM = 1;
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
     vol(nullptr), wsum(nullptr), wbody(nullptr), wacc(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), pairdata(nullptr), comm_array(nullptr), comm_stride(1)
+    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), pairdata(nullptr), comm_array(nullptr), comm_stride(1), comm_first(0), comm_count(1)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -576,7 +576,7 @@ void PairAxisph::compute_kinematics()
     else if (form == 1) mechanics_pairs<0, 1, 0>();
     else if (form == 2) mechanics_pairs<1, 0, 0>();
     else mechanics_pairs<1, 1, 0>();
-    if (force->newton_pair) communicate(msum[0], true, NSUM);
+    if (force->newton_pair) communicate(msum[0], true, NSUM, 0, 4);
   }
 
   double **x = atom->x;
@@ -611,7 +611,8 @@ void PairAxisph::compute_forces()
   else if (form == 2) mechanics_pairs<1, 0, 1>();
   else mechanics_pairs<1, 1, 1>();
 
-  if (force->newton_pair) communicate(msum[0], true, NSUM);
+  // the force sums only: columns 4-6, and 7-8 where bodies touch
+  if (force->newton_pair) communicate(msum[0], true, NSUM, 4, any_contact ? 5 : 3);
   finish_forces();
 }
 
@@ -1355,45 +1356,55 @@ void PairAxisph::finish_heat(bool with_rate)
 
 /* ---------------------------------------------------------------------- */
 
-void PairAxisph::communicate(double *array, bool reverse, int stride)
+void PairAxisph::communicate(double *array, bool reverse, int stride, int first, int count)
 {
   comm_array = array;
   comm_stride = stride;
+  comm_first = first;
+  comm_count = (count < 0) ? stride - first : count;
   if (reverse)
-    comm->reverse_comm(this, stride);
+    comm->reverse_comm(this, comm_count);
   else
-    comm->forward_comm(this, stride);
+    comm->forward_comm(this, comm_count);
   comm_array = nullptr;
 }
 
 int PairAxisph::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < comm_stride; k++) buf[m++] = comm_array[comm_stride * list[i] + k];
+  for (int i = 0; i < n; i++) {
+    const double *row = comm_array + comm_stride * list[i] + comm_first;
+    for (int k = 0; k < comm_count; k++) buf[m++] = row[k];
+  }
   return m;
 }
 
 void PairAxisph::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < comm_stride; k++) comm_array[comm_stride * i + k] = buf[m++];
+  for (int i = first; i < first + n; i++) {
+    double *row = comm_array + comm_stride * i + comm_first;
+    for (int k = 0; k < comm_count; k++) row[k] = buf[m++];
+  }
 }
 
 int PairAxisph::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < comm_stride; k++) buf[m++] = comm_array[comm_stride * i + k];
+  for (int i = first; i < first + n; i++) {
+    const double *row = comm_array + comm_stride * i + comm_first;
+    for (int k = 0; k < comm_count; k++) buf[m++] = row[k];
+  }
   return m;
 }
 
 void PairAxisph::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < comm_stride; k++) comm_array[comm_stride * list[i] + k] += buf[m++];
+  for (int i = 0; i < n; i++) {
+    double *row = comm_array + comm_stride * list[i] + comm_first;
+    for (int k = 0; k < comm_count; k++) row[k] += buf[m++];
+  }
 }
 
 /* ---------------------------------------------------------------------- */

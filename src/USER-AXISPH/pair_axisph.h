@@ -117,6 +117,7 @@ class PairAxisph : public Pair {
   int any_contact;    // 1 if some pair of types is in contact (two or more bodies)
   double *comm_array;    // array moved by the next forward or reverse communication
   int comm_stride;       // its values per atom
+  int comm_first, comm_count;    // the columns of a row that are moved
 
   void allocate();
   void grow_work_arrays();
@@ -137,7 +138,7 @@ class PairAxisph : public Pair {
   template <int AXISYM, int CONSERVE>
   void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of);
   void finish_forces();
-  void communicate(double *array, bool reverse, int stride = 1);
+  void communicate(double *array, bool reverse, int stride = 1, int first = 0, int count = -1);
 };
 
 }    // namespace LAMMPS_NS
