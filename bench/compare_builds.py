@@ -1,11 +1,12 @@
 """Time two builds of the plugin against each other, alternating runs in one session.
 
-    python bench/compare_builds.py --base COMMIT [--level 4] [--repeat 3] [--n 200] [--json FILE]
+    python bench/compare_builds.py --base COMMIT [--level 4] [--repeat 3] [--n 200] [--np 1]
+                                   [--json FILE]
 
 Builds COMMIT (a git worktree in a temporary folder) and the working tree with CMake
 (Release, the same options as pip install), then runs, alternating between the two
 builds, the cold-spray impact (in.impact at the level given, 2 ns after contact) and the
-lattice scenes of bench/performance.py (full physics and heat only), all on 1 rank.
+lattice scenes of bench/performance.py (full physics and heat only), all on --np ranks.
 Prints the best loop time of each scene and build and their ratio (and writes them to
 FILE; docs/data/compare-builds.json is shown on docs/performance.md); the machine's noise
 (up to 30 % for single runs here) is why the runs alternate and the best is kept.
@@ -17,6 +18,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -49,8 +51,8 @@ def environment(plugin_dir: Path) -> dict:
     return env
 
 
-def loop_time(binary: str, deck: Path, env: dict, args, cwd: Path) -> float:
-    proc = subprocess.run([binary, "-nocite", "-log", "none", "-in", str(deck), *args],
+def loop_time(launch: list, deck: Path, env: dict, args, cwd: Path) -> float:
+    proc = subprocess.run([*launch, "-nocite", "-log", "none", "-in", str(deck), *args],
                           cwd=cwd, env=env, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True, timeout=3600)
     times = LOOP.findall(proc.stdout)
@@ -65,9 +67,12 @@ def main() -> None:
     parser.add_argument("--level", type=int, default=4)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--n", type=int, default=200)
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks of every run")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
-    binary = str(Path(lammps.__file__).parent / "lmp")
+    launch = [str(Path(lammps.__file__).parent / "lmp")]
+    if args.np > 1:
+        launch = [shutil.which("mpirun") or "mpirun", "-np", str(args.np), *launch]
 
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -105,7 +110,7 @@ def main() -> None:
         times = {key: [] for key in best}
         for _ in range(args.repeat):
             for key, (path, extra, env, run) in best.items():
-                times[key].append(loop_time(binary, path, env, extra, run))
+                times[key].append(loop_time(launch, path, env, extra, run))
                 print(f"{key[0]:34s} {key[1]:14s} {times[key][-1]:8.3f} s", flush=True)
 
     print()
@@ -120,8 +125,8 @@ def main() -> None:
                               stdout=subprocess.PIPE, text=True, check=True).stdout.strip()
         args.json.write_text(json.dumps(dict(
             command=f"python bench/compare_builds.py --base {args.base} --level {args.level} "
-                    f"--repeat {args.repeat} --n {args.n}",
-            base=args.base, head=head, repeat=args.repeat, rows=rows), indent=1))
+                    f"--repeat {args.repeat} --n {args.n} --np {args.np}",
+            base=args.base, ranks=args.np, head=head, repeat=args.repeat, rows=rows), indent=1))
 
 
 if __name__ == "__main__":
