@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from axisph.dump import read_dump
-from axisph.impact import impedance_match, key_numbers, parse_log
+from axisph.impact import impedance_match, key_numbers, latest_frames, parse_log
 from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
@@ -85,12 +85,20 @@ def test_killed_impact_resumes_from_its_restart_file(tmp_path: Path) -> None:
     killed = tmp_path / "killed"
     straight.mkdir()
     killed.mkdir()
-    run_deck(IMPACT, straight, tend=8e-9, dump="impact.dump", **common)
-    run_deck(IMPACT, killed, tend=5e-9, dump="impact.dump", **common)
+    whole = run_deck(IMPACT, straight, tend=8e-9, dump="impact.dump", **common)
+    first = run_deck(IMPACT, killed, tend=5e-9, dump="impact.dump", **common)
     newer = max("ab", key=lambda s: (killed / f"impact.restart.{s}").stat().st_mtime_ns)
-    run_deck(IMPACT, killed, tend=8e-9, dump="impact.dump", resume=newer, **common)
+    second = run_deck(IMPACT, killed, tend=8e-9, dump="impact.dump", resume=newer, **common)
+    # the two logs one after the other read as the log of the uninterrupted run, the
+    # appended dump (frames after the restart file written twice) as its dump
+    joined = parse_log(first.output + second.output)["thermo"]
+    plain = parse_log(whole.output)["thermo"]
+    assert np.array_equal(joined.time, plain.time)
+    assert np.allclose(joined.total, plain.total, rtol=1e-10, atol=0.0)
+    frames = latest_frames(read_dump(killed / "impact.dump"))
+    assert [f.time for f in frames] == [f.time for f in read_dump(straight / "impact.dump")]
     a = read_dump(straight / "impact.dump")[-1]
-    b = read_dump(killed / "impact.dump")[-1]
+    b = frames[-1]
     assert a.time == b.time
     ia, ib = np.argsort(a["id"]), np.argsort(b["id"])
     assert np.array_equal(a["id"][ia], b["id"][ib])

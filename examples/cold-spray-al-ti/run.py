@@ -1,12 +1,16 @@
 """Run the Al-on-Ti impact (cases M1, M2) and report the paper's key numbers and figures.
 
     python examples/cold-spray-al-ti/run.py [--level 3] [--case M2] [--conduction yes]
-                                            [--np 2] [--out DIR] [--analyse]
+                                            [--np 2] [--out DIR] [--var NAME=VALUE]
+                                            [--resume a|b] [--analyse]
 
 Writes the dumps, the figures (paper Figs. 6-9 as PNG) and key_numbers.txt to DIR
 (default examples/cold-spray-al-ti/output/<case>-level<level>[-nocond]). --analyse
 evaluates the dump and log already in DIR without running; of a run that stopped after
-20 ns it gives the numbers up to 20 ns and the energy change up to the stop.
+20 ns it gives the numbers up to 20 ns and the energy change up to the stop. --resume
+continues a stopped run in DIR from its restart file impact.restart.a (or .b), with the
+variables given (e.g. --var artstress=0.3): the dump and log.txt are appended to, and the
+output of the new run replaces that of the stopped run from the restart file's time on.
 """
 
 from __future__ import annotations
@@ -22,10 +26,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from axisph.dump import read_dump  # noqa: E402
-from axisph.impact import AL, PAPER, R_STAR, T_C, frame_at, key_numbers, parse_log  # noqa: E402
+from axisph.impact import (AL, PAPER, R_STAR, T_C, frame_at, key_numbers,  # noqa: E402
+                           latest_frames, parse_log)
 from axisph.runner import run_lammps  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
+RESUMED = "run.py: resumed from impact.restart."
 
 
 def field(ax, frame, values, title, cmap="viridis", label=""):
@@ -106,6 +112,8 @@ def main() -> None:
     parser.add_argument("--out", type=Path)
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                         help="extra deck variable (e.g. alpha=2)")
+    parser.add_argument("--resume", choices=("a", "b"),
+                        help="continue the run in DIR from impact.restart.a or .b")
     parser.add_argument("--analyse", action="store_true",
                         help="do not run: evaluate the dump and log.txt already in DIR")
     args = parser.parse_args()
@@ -116,32 +124,46 @@ def main() -> None:
     variables = dict(level=args.level, case=args.case, conduction=args.conduction,
                      dump="impact.dump")
     variables.update(dict(item.split("=", 1) for item in args.var))
+    earlier = ""
+    if args.resume:
+        restart = out / f"impact.restart.{args.resume}"
+        if not restart.exists() or not (out / "log.txt").exists():
+            raise SystemExit(f"--resume {args.resume}: no {restart.name} and log.txt in {out}")
+        variables["resume"] = args.resume
+        earlier = (out / "log.txt").read_text()
     stopped = ""
     if args.analyse:
         output, wall = (out / "log.txt").read_text(), float("nan")
-        errors = [line for line in output.splitlines() if line.startswith("ERROR")]
+        # of a resumed run only the errors of its last part count
+        last_part = output.split(RESUMED)[-1]
+        errors = [line for line in last_part.splitlines() if line.startswith("ERROR")]
         stopped = errors[0] if errors else ""
     else:
         result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
-        (out / "log.txt").write_text(result.output)
+        (out / "log.txt").write_text(
+            earlier + (f"{RESUMED} {args.resume} with {' '.join(args.var)}\n" if earlier else "")
+            + result.output)
         if result.returncode != 0 or result.error:
             raise SystemExit(f"the impact run failed after {result.wall:.1f} s:\n"
                              f"{result.output[-3000:]}\n(evaluate what it reached with "
                              "--analyse)")
-        output, wall = result.output, result.wall
+        output, wall = (out / "log.txt").read_text(), result.wall
     log = parse_log(output)
-    frames = read_dump(out / "impact.dump")
+    frames = latest_frames(read_dump(out / "impact.dump"))
     if frames[-1].time < log["t0"] + 19.9e-9:
         raise SystemExit("the run did not reach 20 ns after contact: no key numbers")
     numbers = key_numbers(frames, log)
     if not stopped:
         figures(frames, log, out, tag)
 
+    resumed = [line for line in output.splitlines() if line.startswith(RESUMED)]
     lines = [f"{tag}: {log['n_al']} Al + {log['n_ti']} Ti particles, spacing "
              f"{log['dx'] * 1e6:.4g} um, {args.np} rank(s), wall time {wall:.1f} s",
              f"{'quantity':36s} {'axisph':>12s}   paper"]
     if stopped:
         lines.insert(1, f"stopped: {stopped}")
+    for line in resumed:
+        lines.insert(1, line + " (the wall time is that of the last part)")
     for key, value in numbers.values.items():
         lines.append(f"{key:36s} {value:12.4g}   {PAPER.get(key) or ''}")
     text = "\n".join(lines)
@@ -149,7 +171,8 @@ def main() -> None:
     (out / "key_numbers.txt").write_text(text + "\n")
     (out / "key_numbers.json").write_text(json.dumps(
         dict(numbers.values, wall=wall, level=args.level, case=args.case, stopped=stopped,
-             conduction=args.conduction, n=log["n_al"] + log["n_ti"], nprocs=args.np), indent=1))
+             conduction=args.conduction, n=log["n_al"] + log["n_ti"], nprocs=args.np,
+             resumed=resumed), indent=1))
     if not stopped:
         print(f"figures written to {out}")
 

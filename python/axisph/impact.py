@@ -41,11 +41,15 @@ def parse_log(output: str) -> Dict[str, object]:
                 rows.append([float(p) for p in parts])
             except ValueError:
                 continue
-    data = np.array(rows)
-    # the clock restarts at the first contact: keep the rows after the restart
-    restart = np.where(np.diff(data[:, 1]) < 0.0)[0]
-    if restart.size:
-        data = data[restart[-1] + 1:]
+    # the clock is reset to zero at the first contact: keep the rows from there; a run
+    # resumed from a restart file (its output appended) repeats the rows from that file's
+    # time on, which replace those of the stopped run
+    kept: List[List[float]] = []
+    for row in rows:
+        if kept and row[1] < kept[-1][1]:
+            kept = [] if row[1] == 0.0 else [k for k in kept if k[1] < row[1]]
+        kept.append(row)
+    data = np.array(kept)
     thermo = Thermo(time=data[:, 1], kinetic=data[:, 3], internal=data[:, 4], total=data[:, 5],
                     rate_mean=data[:, 6], rate_max=data[:, 7])
     # the kinetic energy at contact is printed at contact (older logs: with the shares)
@@ -60,6 +64,13 @@ def parse_log(output: str) -> Dict[str, object]:
                 dx=float(info.group(4)), t0=0.0, gap_time=float(info.group(5)),
                 n_al=int(info.group(6)),
                 n_ti=int(info.group(7)), thermo=thermo)
+
+
+def latest_frames(frames: List[Frame]) -> List[Frame]:
+    """The frames of a dump that a resumed run appended to: of the frames with the same
+    step the last one written, in the order of their steps."""
+    by_step = {f.step: f for f in frames}
+    return [by_step[step] for step in sorted(by_step)]
 
 
 def frame_at(frames: List[Frame], t: float) -> Frame:
