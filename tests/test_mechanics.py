@@ -329,13 +329,13 @@ create_atoms 2 region low
 create_atoms 1 region high
 neighbor 0.08e-6 bin
 fix sph all axisph axisymmetric 0.4e-6 dtmax 2e-12
-pair_style axisph artstress {eps} 4
+pair_style axisph artstress {eps} 4 loop {loop}
 pair_coeff 1 1 rho0 2700 cv 880 conduction 209 eos mie 73e9 2.0 shear 24.8e9 &
   strength johnson/cook 148.4e6 345.5e6 0.183 0.001 0.895 903 293.15 1.0
 pair_coeff 2 2 rho0 4500 cv 533 conduction 21.9 eos mie 103e9 2.0 shear 39.2e9 &
   strength johnson/cook 806.57e6 481.61e6 0.319 0.0194 0.655 1933 293.15 1.0
 pair_coeff 1 2 contact
-set type 1 d_rho 2800
+set type 1 d_rho 2650
 set type 2 d_rho 4650
 variable vr atom 20*sin(y/1.3e-6)
 variable vz atom -30-20*cos(x/1.7e-6)
@@ -349,22 +349,27 @@ run 10
 
 
 def test_vectorised_and_pairwise_loops_agree(tmp_path: Path) -> None:
-    # the pairs of one body away from the axis run in a vectorised loop, those next to the
-    # axis and every pair of a run with the artificial stress one by one; in a compressed
-    # two-body scene no principal stress is tensile, so the artificial stress is zero and
-    # the two forms must give the same state up to round-off
+    # the momentum pairs of one body away from the axis run in a vectorised loop, those
+    # next to the axis one by one, and every pair with loop scalar: the two forms must give
+    # the same state up to round-off, with and without the artificial stress (the Al block
+    # is in tension, the Ti block compressed)
     frames = {}
     for eps in (0.0, 0.3):
-        run = tmp_path / f"eps{eps}"
-        run.mkdir()
-        result = run_text(PAIR_PATHS.format(eps=eps), run)
-        assert result.returncode == 0, result.output[-2000:]
-        frames[eps] = read_dump(run / "paths.dump")[-1]
-    a, b = frames[0.0], frames[0.3]
-    ia, ib = np.argsort(a["id"]), np.argsort(b["id"])
-    assert len(ia) == 1200
+        for loop in ("vector", "scalar"):
+            run = tmp_path / f"{loop}{eps}"
+            run.mkdir()
+            result = run_text(PAIR_PATHS.format(eps=eps, loop=loop), run)
+            assert result.returncode == 0, result.output[-2000:]
+            frames[eps, loop] = read_dump(run / "paths.dump")[-1]
+    a = frames[0.0, "vector"]
+    assert len(a["id"]) == 1200
     # the state moved: velocities and stresses differ from their initial values
     assert np.max(np.abs(a["d_szr"])) > 1e5
-    for c in ("x", "y", "vx", "vy", "d_temp", "d_rho", "d_szz", "d_srr", "d_szr"):
-        scale = np.max(np.abs(a[c]))
-        assert np.max(np.abs(a[c][ia] - b[c][ib])) <= 1e-10 * scale, c
+    for eps in (0.0, 0.3):
+        a, b = frames[eps, "vector"], frames[eps, "scalar"]
+        for c in ("x", "y", "vx", "vy", "d_temp", "d_rho", "d_szz", "d_srr", "d_szr"):
+            scale = np.max(np.abs(a[c]))
+            assert np.max(np.abs(a[c] - b[c])) <= 1e-10 * scale, (eps, c)
+    # the artificial stress acts in the tensile block
+    a, b = frames[0.0, "vector"], frames[0.3, "vector"]
+    assert np.max(np.abs(a["vy"] - b["vy"])) > 1e-6 * np.max(np.abs(a["vy"]))

@@ -78,6 +78,7 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   art_n = DEFAULT_ART_N;
   art_wref = 1.0;
   corr_qmin = DEFAULT_QMIN;
+  vector_loops = 1;
   any_contact = 0;
   axisym = 1;
   static_positions = 0;
@@ -208,6 +209,12 @@ void PairAxisph::settings(int narg, char **arg)
       iarg += 2;
     } else if (key == "interface") {
       default_rule = parse_interface_rule(lmp, word(1));
+      iarg += 2;
+    } else if (key == "loop") {
+      const std::string name = word(1);
+      if (name != "vector" && name != "scalar")
+        error->all(FLERR, "Pair style axisph: loop must be vector or scalar, got {}", name);
+      vector_loops = (name == "vector") ? 1 : 0;
       iarg += 2;
     } else {
       error->all(FLERR, "Unknown pair_style axisph keyword: {}", key);
@@ -418,13 +425,6 @@ struct Viscosity {
   }
 };
 
-// stress (zz, rr, zr) applied to a vector (r, z): (sig . g)_r and (sig . g)_z
-inline void stress_dot(const double *sig, double gr, double gz, double &out_r, double &out_z)
-{
-  out_r = sig[1] * gr + sig[2] * gz;
-  out_z = sig[2] * gr + sig[0] * gz;
-}
-
 // the momentum terms of atom a with atom b, or with b's mirror image (IMAGE), from
 // their rows of pairdata (PD_*): the kernel gradients as a and b see them, the pair
 // force per unit areas (r-weighted stresses and viscosity) and its viscous heat
@@ -432,9 +432,23 @@ struct PairForce {
   double gar, gaz, gbr, gbz, fr, fz, heat;
 };
 
-template <int AXISYM, int CONSERVE, int IMAGE>
-inline PairForce pair_force(const double *pd, int a, int b, double dr, double dz, double dvr,
-                            double dvz, double fdr, const Viscosity &viscosity)
+// f^n of the artificial stress for an integer exponent 1 <= n <= MAX_ART_POWER, without
+// branches
+static constexpr int MAX_ART_POWER = 8;
+inline double art_power(double f, int n)
+{
+  double p = 1.0;
+  for (int k = 0; k < MAX_ART_POWER; k++) p *= (k < n) ? f : 1.0;
+  return p;
+}
+
+// ART = 1 adds the repulsion of tensile pairs fn (R_a g_a + R_b g_b) (artificial stress
+// R of rows art, fn = f^n its pair factor; r-weighted like the stresses), whose work is
+// heat like the viscosity's
+template <int AXISYM, int CONSERVE, int IMAGE, int ART>
+inline PairForce pair_force(const double *pd, const double *art, int a, int b, double dr,
+                            double dz, double dvr, double dvz, double fdr, double fn,
+                            const Viscosity &viscosity)
 {
   // the rows as pd + NPD a + column, a form the compiler turns into gathers
   const int pa = NPD * a, pb = NPD * b;
@@ -468,6 +482,21 @@ inline PairForce pair_force(const double *pd, int a, int b, double dr, double dz
   t.fr = ar + br + pi * mgr;
   t.fz = az + bz + pi * mgz;
   t.heat = 0.5 * pi * (dvr * mgr + dvz * mgz);
+  if (ART) {
+    // R of b as a sees it: a mirror image has the reflected shear component and radius
+    const int qa = 3 * a, qb = 3 * b;
+    const double ra = (CONSERVE && AXISYM) ? pd[pa + PD_R] : 1.0;
+    const double rb = (CONSERVE && AXISYM) ? flip * pd[pb + PD_R] : 1.0;
+    const double rzr_b = IMAGE ? -art[qb + 2] : art[qb + 2];
+    const double cr = art[qa + 1] * t.gar + art[qa + 2] * t.gaz;
+    const double cz = art[qa + 2] * t.gar + art[qa] * t.gaz;
+    const double er = art[qb + 1] * t.gbr + rzr_b * t.gbz;
+    const double ez = rzr_b * t.gbr + art[qb] * t.gbz;
+    const double tr = fn * (ra * cr + rb * er), tz = fn * (ra * cz + rb * ez);
+    t.fr += tr;
+    t.fz += tz;
+    t.heat += 0.5 * (dvr * tr + dvz * tz);
+  }
   return t;
 }
 }    // namespace
@@ -650,27 +679,20 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
                       int is_contact, bool both, double fdr) {
     const double *pa = pairdata[a], *pb = pairdata[b];
     // the kernel value itself is needed by contact pairs (eq. 16) and the artificial stress
-    const double w = (is_contact || art_eps > 0.0) ? kernel.value(sqrt(dr * dr + dz * dz)) : 0.0;
-    const PairForce t = image
-        ? pair_force<AXISYM, CONSERVE, 1>(pairdata[0], a, b, dr, dz, dvr, dvz, fdr, viscosity)
-        : pair_force<AXISYM, CONSERVE, 0>(pairdata[0], a, b, dr, dz, dvr, dvz, fdr, viscosity);
-
-    const bool need_force = FORCES || is_contact;
-    double fr = t.fr, fz = t.fz, heat = t.heat;
-    if (need_force && art_eps > 0.0 && !is_contact) {
-      // repulsion of tensile pairs, f^n (R_a + R_b); its work is heat, like the viscosity's
-      const double fn = pow(w / art_wref, art_n);
-      const double ra = (CONSERVE && AXISYM) ? pa[PD_R] : 1.0;
-      const double rb = (CONSERVE && AXISYM) ? (image ? -pb[PD_R] : pb[PD_R]) : 1.0;
-      const double artb[3] = {rart[b][0], rart[b][1], image ? -rart[b][2] : rart[b][2]};
-      double cr, cz, dr2, dz2;
-      stress_dot(rart[a], t.gar, t.gaz, cr, cz);
-      stress_dot(artb, t.gbr, t.gbz, dr2, dz2);
-      const double tr = fn * (ra * cr + rb * dr2), tz = fn * (ra * cz + rb * dz2);
-      fr += tr;
-      fz += tz;
-      heat += 0.5 * (dvr * tr + dvz * tz);
-    }
+    const bool art = FORCES && art_eps > 0.0 && !is_contact;
+    const double w = (is_contact || art) ? kernel.value(sqrt(dr * dr + dz * dz)) : 0.0;
+    const double fn = art ? pow(w / art_wref, art_n) : 0.0;
+    const double *pd = pairdata[0], *r = art ? rart[0] : nullptr;
+    PairForce t;
+    if (image && art)
+      t = pair_force<AXISYM, CONSERVE, 1, 1>(pd, r, a, b, dr, dz, dvr, dvz, fdr, fn, viscosity);
+    else if (image)
+      t = pair_force<AXISYM, CONSERVE, 1, 0>(pd, r, a, b, dr, dz, dvr, dvz, fdr, fn, viscosity);
+    else if (art)
+      t = pair_force<AXISYM, CONSERVE, 0, 1>(pd, r, a, b, dr, dz, dvr, dvz, fdr, fn, viscosity);
+    else
+      t = pair_force<AXISYM, CONSERVE, 0, 0>(pd, r, a, b, dr, dz, dvr, dvz, fdr, fn, viscosity);
+    const double fr = t.fr, fz = t.fz, heat = t.heat;
     if (is_contact && dr * fr + dz * fz <= 0.0) return;
 
     // kinematics: own body in full, a compressed contact pair along its line only
@@ -736,9 +758,12 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
   }
   if constexpr (!FORCES) return;
 
-  // the pairs of one body: rows next to the axis (mirror images) or with the artificial
-  // stress pair by pair, the others in a loop the compiler vectorises
+  // the pairs of one body: rows next to the axis (mirror images) pair by pair, the others
+  // in a loop the compiler vectorises (unless loop scalar, or the artificial stress has an
+  // exponent that is not a small integer)
   const double *geom = geometry.data();
+  const bool vectorise = vector_loops &&
+      (art_eps == 0.0 || (art_n == std::floor(art_n) && art_n <= MAX_ART_POWER));
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *contact_i = contact[type[i]];
@@ -749,8 +774,9 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
     const double *fdr_of = geom;
     geom += NGEOM * jnum;
 
-    if ((!AXISYM || xi >= cut) && art_eps == 0.0) {
-      own_body_forces<AXISYM, CONSERVE>(i, jnum, jlist, fdr_of);
+    if ((!AXISYM || xi >= cut) && vectorise) {
+      if (art_eps > 0.0) own_body_forces<AXISYM, CONSERVE, 1>(i, jnum, jlist, fdr_of);
+      else own_body_forces<AXISYM, CONSERVE, 0>(i, jnum, jlist, fdr_of);
       continue;
     }
 
@@ -789,7 +815,7 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
    a zero kernel gradient and adds zeros
 ------------------------------------------------------------------------- */
 
-template <int AXISYM, int CONSERVE>
+template <int AXISYM, int CONSERVE, int ART>
 void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of)
 {
   const double *x = atom->x[0];
@@ -797,9 +823,13 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const int *type = atom->type;
   const int *contact_i = contact[type[i]];
   const double *pd = pairdata[0];
+  const double *art = ART ? rart[0] : nullptr;
   double *sums = msum[0];
   const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   const Viscosity viscosity{av_alpha, av_beta, av_eps, kernel.h};
+  const CubicSpline2D kern = kernel;
+  const double winv = 1.0 / art_wref;
+  const int npow = static_cast<int>(art_n);
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
   const double va = pd[NPD * i + PD_VOL];
 
@@ -810,7 +840,10 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
     const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
     const double fdr = contact_i[type[j]] ? 0.0 : fdr_of[NGEOM * jj];
-    const PairForce t = pair_force<AXISYM, CONSERVE, 0>(pd, i, j, dr, dz, dvr, dvz, fdr, viscosity);
+    // the pair factor f^n of the artificial stress, f = w / w(dx); zero beyond the support
+    const double fn = ART ? art_power(kern.eval(sqrt(dr * dr + dz * dz)).w * winv, npow) : 0.0;
+    const PairForce t =
+        pair_force<AXISYM, CONSERVE, 0, ART>(pd, art, i, j, dr, dz, dvr, dvz, fdr, fn, viscosity);
     const double vb = pd[NPD * j + PD_VOL];
     fz += vb * t.fz;
     fr += vb * t.fr;

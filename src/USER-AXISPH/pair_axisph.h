@@ -82,6 +82,7 @@ class PairAxisph : public Pair {
   double art_eps, art_n;    // artificial stress factor and exponent (0: none)
   double art_wref;          // kernel value at one spacing, the scale of f = w / w(dx)
   double corr_qmin;         // smallest eigenvalue ratio of M kept by the gradient correction
+  int vector_loops;         // 0 = every pair one by one (keyword loop scalar)
   int axisym;
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
   bigint weights_step;     // step at which the kernel sums were last computed
@@ -135,7 +136,7 @@ class PairAxisph : public Pair {
   void compute_kinematics();
   void compute_forces();
   template <int AXISYM, int CONSERVE, int FORCES> void mechanics_pairs();
-  template <int AXISYM, int CONSERVE>
+  template <int AXISYM, int CONSERVE, int ART>
   void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of);
   void finish_forces();
   void communicate(double *array, bool reverse, int stride = 1, int first = 0, int count = -1);
