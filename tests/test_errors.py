@@ -149,6 +149,8 @@ CASES.update({
                              "no time step limit applies (no mechanics, no conduction)"),
     "negative artstress": (mech(pair="pair_style axisph artstress -1 4\n"),
                            "artstress needs eps >= 0 and n > 0, got -1 4"),
+    "unknown loop form": (mech(pair="pair_style axisph loop fast\n"),
+                          "loop must be vector or scalar, got fast"),
     "zero correction limit": (mech(pair="pair_style axisph correction 0\n"),
                               "correction needs 0 < qmin <= 1, got 0"),
     "correction limit above 1": (mech(pair="pair_style axisph correction 1.5\n"),
