@@ -5,8 +5,8 @@
 
 Builds COMMIT (a git worktree in a temporary folder) and the working tree with CMake
 (Release, the same options as pip install), then runs, alternating between the two
-builds, the cold-spray impact (in.impact at the level given, 2 ns after contact) and the
-lattice scenes of bench/performance.py (full physics and heat only), all on --np ranks.
+builds, the cold-spray impact (in.impact at the level given, 2 ns after contact, without
+and with the artificial stress) and the lattice scenes of bench/performance.py (full physics and heat only), all on --np ranks.
 Prints the best loop time of each scene and build and their ratio (and writes them to
 FILE; docs/data/compare-builds.json is shown on docs/performance.md); the machine's noise
 (up to 30 % for single runs here) is why the runs alternate and the best is kept.
@@ -86,11 +86,12 @@ def main() -> None:
         finally:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
                             str(base_src)], check=False)
+        impact = ["-var", "level", str(args.level), "-var", "tend", "2e-9", "-var", "tdump",
+                  "2e-9", "-var", "restart", "0"]
         scenes = {
-            f"impact level {args.level}, 2 ns": (IMPACT, ["-var", "level", str(args.level),
-                                                          "-var", "tend", "2e-9", "-var",
-                                                          "tdump", "2e-9", "-var", "restart",
-                                                          "0"]),
+            f"impact level {args.level}, 2 ns": (IMPACT, impact),
+            f"impact level {args.level}, 2 ns, artstress 0.3": (
+                IMPACT, impact + ["-var", "artstress", "0.3"]),
             f"lattice {args.n}^2, full physics": (
                 AXISPH_MECH.format(n=args.n, steps=100, cond=209), []),
             f"lattice {args.n}^2, heat only": (AXISPH_HEAT.format(n=args.n, steps=100), []),
