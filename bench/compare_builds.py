@@ -8,7 +8,7 @@ Builds COMMIT (a git worktree in a temporary folder) and the working tree with C
 builds, the cold-spray impact (in.impact at the level given, 2 ns after contact, without
 and with the artificial stress) and the lattice scenes of bench/performance.py (full physics and heat only), all on --np ranks.
 Prints the best loop time of each scene and build and their ratio (and writes them to
-FILE; docs/data/compare-builds.json is shown on docs/performance.md); the machine's noise
+FILE; docs/data/compare-builds*.json are shown on docs/performance.md); the machine's noise
 (up to 30 % for single runs here) is why the runs alternate and the best is kept.
 """
 

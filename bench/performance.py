@@ -436,9 +436,11 @@ def write_doc(args, lattice, scaling, l8, rows):
         "directives, no threads): no branches in the loop body (a listed pair beyond the "
         "support has a zero kernel, a pair with another body a zero gradient in the momentum "
         "pass), the reductions of atom i in locals, the partner's sums scattered by index "
-        "(gathers and scatters of AVX2/AVX-512). Atoms within the support of the axis, whose "
-        "pairs have mirror images, and runs with the artificial stress take the same pairs "
-        "one by one; the contact pairs go through their own loop. The kernel derivative of "
+        "(gathers and scatters of AVX2/AVX-512). The artificial stress (an integer exponent up "
+        "to 8) is part of the vectorised momentum loop; atoms within the support of the axis, "
+        "whose pairs have mirror images, take their pairs one by one (and every atom with "
+        "`loop scalar`, the reference the vectorised loop is tested against); the contact "
+        "pairs go through their own loop. The kernel derivative of "
         "each listed pair is cached by the first pass for the other two. Profile of the "
         "level-5 impact on 1 rank (this build; `perf record -F 999 lmp -in "
         "examples/cold-spray-al-ti/in.impact -var level 5 -var tend 2e-9 -var tdump 2e-9`, "
@@ -458,29 +460,22 @@ def write_doc(args, lattice, scaling, l8, rows):
         "throughputs are the best of the repeats.",
         "",
     ]
-    compare = ROOT / "docs" / "data" / "compare-builds.json"
-    if compare.exists():
+    for compare in sorted((ROOT / "docs" / "data").glob("compare-builds*.json")):
         c = json.loads(compare.read_text())
+        ranks = c.get("ranks", 1)
         lines += [
-            "## This build against the one before the vectorised pair loops",
+            f"## This build against {c['base']}: {COMPARE_TITLES.get(c['base'], '')}",
             "",
             f"`{c['command']}` (the working tree at {c['head']} against {c['base']}, runs "
-            f"alternating between the two builds, best of {c['repeat']}, 1 rank):",
+            f"alternating between the two builds, best of {c['repeat']}, {ranks} "
+            f"rank{'s' if ranks > 1 else ''}):",
             "",
             f"| scene | loop time {c['base']} (s) | loop time {c['head']} (s) | speed-up |",
             "|---|---|---|---|",
         ]
         lines += [f"| {r['scene']} | {r['base']:.3f} | {r['head']:.3f} | "
                   f"{r['base'] / r['head']:.2f} |" for r in c["rows"]]
-        lines += [
-            "",
-            "The heat-only scene does not move, so its steps reuse stored pair weights "
-            "(unchanged). At level 8 on 2 ranks the first steps cost 0.200 s against 0.218 s "
-            "with the earlier build (this page's earlier run, in the history of "
-            "docs/data/performance.json): a problem of that size waits on memory more than "
-            "on the arithmetic the vectorised loops save.",
-            "",
-        ]
+        lines += ["", COMPARE_NOTES.get((c["base"], ranks), ""), ""]
     lines += [
         "## Cost growth over the ladder",
         "",
@@ -504,6 +499,22 @@ def write_doc(args, lattice, scaling, l8, rows):
         "",
     ]
     DOC.write_text("\n".join(lines))
+
+
+# what each saved comparison of two builds (docs/data/compare-builds*.json) measured
+COMPARE_TITLES = {
+    "5a0e9de": "the build before the vectorised pair loops",
+    "a555195": "the build before the vectorised artificial stress and the smaller reverse "
+               "communication",
+}
+COMPARE_NOTES = {
+    ("5a0e9de", 1): (
+        "The heat-only scene does not move, so its steps reuse stored pair weights "
+        "(unchanged). At level 8 on 2 ranks the first steps cost 0.200 s against 0.218 s "
+        "with the earlier build (this page's earlier run, in the history of "
+        "docs/data/performance.json): a problem of that size waits on memory more than "
+        "on the arithmetic the vectorised loops save."),
+}
 
 
 def main() -> None:
