@@ -53,8 +53,10 @@ static constexpr int NGEOM = 1;
 
 PairAxisph::PairAxisph(LAMMPS *lmp) :
     Pair(lmp), fix(nullptr), contact(nullptr), linear(nullptr), lam(nullptr), nmax(0),
-    vol(nullptr), wsum(nullptr), wbody(nullptr), wacc(nullptr), qdot(nullptr), qrate(nullptr), dtemp(nullptr), press(nullptr),
-    csound(nullptr), msum(nullptr), strain(nullptr), avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), pairdata(nullptr), comm_array(nullptr), comm_stride(1), comm_first(0), comm_count(1)
+    vol(nullptr), wsum(nullptr), wbody(nullptr), wacc(nullptr), qdot(nullptr), qrate(nullptr),
+    dtemp(nullptr), press(nullptr), csound(nullptr), msum(nullptr), strain(nullptr),
+    avheat(nullptr), slideheat(nullptr), lmat(nullptr), rart(nullptr), pairdata(nullptr),
+    comm_array(nullptr), comm_stride(1), comm_first(0), comm_count(1)
 {
   single_enable = 0;
   restartinfo = 0;
