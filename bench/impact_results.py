@@ -1,8 +1,9 @@
 """Side-by-side table of the M2 impact against the paper, from the runs of
-bench/impact_ladder.py (key_numbers.json in examples/cold-spray-al-ti/output/).
-Copies the finest level's figures into docs/figures/ and writes docs/results-impact.md.
+examples/cold-spray-al-ti/run.py (key_numbers.json in examples/cold-spray-al-ti/output/),
+and the level-8 runs saved in docs/data/impact-M2-level8*.json. Copies the finest level's
+figures into docs/figures/ and writes docs/results-impact.md.
 
-    python bench/impact_results.py [--levels 6 7] [--nocond-levels 3 6]
+    python bench/impact_results.py [--levels 6 7] [--nocond-levels 6 7]
 """
 
 from __future__ import annotations
@@ -41,10 +42,55 @@ def load(tag: str):
     return json.loads(path.read_text()) if path.is_file() else None
 
 
+# the level-8 runs: the first (stopped at 23 ns) and the one resumed from its restart
+# file with the artificial stress (saved by run.py --analyse of each output folder)
+LEVEL8 = [
+    ("level 8", ROOT / "docs" / "data" / "impact-M2-level8.json"),
+    ("level 8, artstress 0.3 from 12.8 ns", ROOT / "docs" / "data"
+     / "impact-M2-level8-artstress.json"),
+]
+
+
+def level8_section(cols) -> list:
+    runs = [(name, json.loads(path.read_text())) for name, path in LEVEL8 if path.exists()]
+    if not runs:
+        return []
+    cmp = [(name, d) for name, d in cols if "no conduction" not in name]
+    lines = [
+        "## Level 8",
+        "",
+        "The paper's finest level, 368 196 particles, was run once "
+        "(`python examples/cold-spray-al-ti/run.py --level 8 --np 2`): it stopped at 23.2 ns "
+        "after contact on the density check, at the tip of the jet that leaves the rim along "
+        "the plate (an Al particle at r = 30.3 um, 1331 m/s, 977 K in the 20 ns dump: molten, "
+        "above the Johnson-Cook melting point of 903 K). "
+        "Resumed from its restart file at 12.8 ns with the density check widened to 0.2 rho0 "
+        "it blows up four steps after the first stop (time step down by a factor 3, energy up "
+        "by 2.5 % within 20 steps): a real instability of the thin jet tip; with the bound of "
+        "the gradient correction raised to qmin = 0.05 it stops at the same step. Resumed "
+        "instead with the artificial stress (eps = 0.3, n = 4; `python "
+        "examples/cold-spray-al-ti/run.py --level 8 --resume a --var artstress=0.3 --var "
+        "restart=0`, which appends to the stopped run's dump and log), it passes the jet tip "
+        "and reaches 40 ns. The performance page has the wall times. Numbers "
+        "(`run.py --level 8 --analyse` in each folder, saved in docs/data/impact-M2-level8*.json):",
+        "",
+        "| quantity | paper | " + " | ".join(name for name, _ in cmp + runs) + " |",
+        "|---|---|" + "---|" * (len(cmp) + len(runs)),
+    ]
+    for key, label, paper in ROWS:
+        if not any(key in d for _, d in runs):
+            continue
+        cells = [f"{d[key]:.4g}" if key in d else "-" for _, d in cmp + runs]
+        lines.append(f"| {label} | {paper} | " + " | ".join(cells) + " |")
+    ends = ", ".join(f"{name}: {d['t_end_ns']:.1f} ns" for name, d in runs if "t_end_ns" in d)
+    lines += ["", f"(Energy change up to the last dump of each level-8 run; {ends}.)", ""]
+    return lines
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--levels", type=int, nargs="+", default=[6, 7])
-    parser.add_argument("--nocond-levels", type=int, nargs="*", default=[3, 6])
+    parser.add_argument("--nocond-levels", type=int, nargs="*", default=[6, 7])
     parser.add_argument("--doc", type=Path, default=ROOT / "docs" / "results-impact.md")
     args = parser.parse_args()
     cols = [(f"level {lv}", load(f"M2-level{lv}")) for lv in args.levels]
@@ -63,13 +109,13 @@ def main() -> None:
     lines = [
         "# The cold-spray impact (case M2) next to the paper",
         "",
-        "Ours: `python examples/cold-spray-al-ti/run.py --level L [--conduction no]` (2 ranks), "
-        "the runs of `python bench/impact_ladder.py`; this page by `python bench/impact_results.py "
-        f"--levels {' '.join(map(str, args.levels))} --nocond-levels "
+        "Ours: `python examples/cold-spray-al-ti/run.py --level L [--conduction no]` (2 ranks); "
+        "this page by `python bench/impact_results.py --levels "
+        f"{' '.join(map(str, args.levels))} --nocond-levels "
         f"{' '.join(map(str, args.nocond_levels))}`. The paper shows its figures at level 8 and "
-        "calls level 7 converged; level 8 (about 1.3 hours here by the estimate of the "
-        "performance page) was not run. Definitions: "
-        "`python/axisph/impact.py`.",
+        "calls level 7 converged; level 8 has its own section below. Definitions: "
+        "`python/axisph/impact.py`. The runs were made with the builds of commits "
+        + ", ".join(f"{d.get('commit') or 'unrecorded'} ({name})" for name, d in cols) + ".",
         "",
         "| quantity | paper | " + " | ".join(name for name, _ in cols) + " |",
         "|---|---|" + "---|" * len(cols),
@@ -79,14 +125,14 @@ def main() -> None:
                      + " |")
     lines += ["", "| run | particles | wall time (s) | ranks |", "|---|---|---|---|"]
     lines += [f"| {name} | {d['n']} | {d['wall']:.0f} | {d['nprocs']} |" for name, d in cols]
+    lines += [""] + level8_section(cols)
     lines += [
-        "",
         "## Where we differ from the paper, and the likely causes",
         "",
         "- **Resolution.** The ladder page shows the trends: the temperature at r* falls with "
         "every level (by less from level 6 to 7 than before) and the particle keeps "
-        "flattening, so even the finest numbers here are not fully converged; the paper's "
-        "level 8 was not run.",
+        "flattening, so even the finest numbers here are not fully converged. Level 8 runs to "
+        "40 ns only with the artificial stress (above).",
         "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
@@ -119,7 +165,13 @@ def main() -> None:
         "the viscosity and the sliding work has nowhere to go. The paper's ~600 C without "
         "conduction lies between our level-6 and level-7 values.",
         "- Energy (kinetic + internal) changes by %s of the impact energy over 40 ns in these "
-        "runs; no Al particle ends below the plate surface in any of them."
+        "runs; no Al particle ends below the plate surface in any of them. Without conduction "
+        "the loss builds up while the particle deforms, and halving kappa1 does not reduce it "
+        "at level 6 (`docs/impact-sensitivity-level6.md`), so it is not a time-step error. Its "
+        "likely source is the contact rule: pairs of the two bodies switch their force on and "
+        "off with the sign of eq. 15, which no potential describes, and that switching is "
+        "busiest where the interface rows are hottest and softest, as they are without "
+        "conduction."
         % ", ".join(f"{100 * d['energy_error_of_KE0']:+.2f} % ({name})" for name, d in cols),
         "",
         "## Figures (level %d)" % finest,

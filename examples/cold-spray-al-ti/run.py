@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 from pathlib import Path
 
 import matplotlib
@@ -103,6 +104,19 @@ def figures(frames, log, out: Path, tag: str) -> None:
     plt.close(fig)
 
 
+def source_commit() -> str:
+    """The commit of this checkout ('-modified' with uncommitted changes), or ''."""
+    try:
+        head = subprocess.run(["git", "-C", str(HERE), "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(HERE), "status", "--porcelain", "--",
+                                "../../src", "../../python", "."], capture_output=True,
+                               text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+    return head + ("-modified" if dirty else "")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--level", type=int, default=3)
@@ -124,6 +138,10 @@ def main() -> None:
     variables = dict(level=args.level, case=args.case, conduction=args.conduction,
                      dump="impact.dump")
     variables.update(dict(item.split("=", 1) for item in args.var))
+    # the commit that ran the deck (of an evaluation without a run: as recorded before)
+    commit = source_commit()
+    if args.analyse and (out / "key_numbers.json").exists():
+        commit = json.loads((out / "key_numbers.json").read_text()).get("commit", "")
     earlier = ""
     if args.resume:
         restart = out / f"impact.restart.{args.resume}"
@@ -172,7 +190,7 @@ def main() -> None:
     (out / "key_numbers.json").write_text(json.dumps(
         dict(numbers.values, wall=wall, level=args.level, case=args.case, stopped=stopped,
              conduction=args.conduction, n=log["n_al"] + log["n_ti"], nprocs=args.np,
-             resumed=resumed), indent=1))
+             resumed=resumed, commit=commit), indent=1))
     if not stopped:
         print(f"figures written to {out}")
 
