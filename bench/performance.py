@@ -363,8 +363,18 @@ def write_doc(args, lattice, scaling, l8, rows):
             if "resumed" in run:
                 lines += [run["resumed"] + ": the density check caught a real instability of "
                           "the jet tip, not a state that a wider check would let pass. "
-                          + run.get("resumed_qmin", "") + ". Not tried: the artificial stress "
-                          "in the jet, or removing particles that leave their body.", ""]
+                          + run.get("resumed_qmin", "") + ".", ""]
+            art = run.get("resumed_artstress")
+            if art:
+                lines += [
+                    f"Resumed from the same restart file with the artificial stress "
+                    f"(`{art['command']}`, commit {art['commit']}): it passes the jet tip and "
+                    f"reaches {art['time_after_contact_ns']:.1f} ns, steps {art['first_step']} "
+                    f"to {art['last_step']} in {art['wall_s'] / 60:.1f} minutes "
+                    f"({art['wall_s'] / (art['last_step'] - art['first_step']):.3f} s per "
+                    f"step; {art['loop']}). {art['note']}",
+                    "",
+                ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "

@@ -159,7 +159,7 @@ def main() -> None:
     else:
         result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
         (out / "log.txt").write_text(
-            earlier + (f"{RESUMED} {args.resume} with {' '.join(args.var)}\n" if earlier else "")
+            earlier + (f"{RESUMED}{args.resume} with {' '.join(args.var)}\n" if earlier else "")
             + result.output)
         if result.returncode != 0 or result.error:
             raise SystemExit(f"the impact run failed after {result.wall:.1f} s:\n"
