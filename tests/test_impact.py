@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from axisph.dump import read_dump
-from axisph.impact import impedance_match, key_numbers, latest_frames, parse_log
+from axisph.impact import impedance_match, key_numbers, merge_resumed_dump, parse_log
 from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
@@ -88,14 +88,19 @@ def test_killed_impact_resumes_from_its_restart_file(tmp_path: Path) -> None:
     whole = run_deck(IMPACT, straight, tend=8e-9, dump="impact.dump", **common)
     first = run_deck(IMPACT, killed, tend=5e-9, dump="impact.dump", **common)
     newer = max("ab", key=lambda s: (killed / f"impact.restart.{s}").stat().st_mtime_ns)
-    second = run_deck(IMPACT, killed, tend=8e-9, dump="impact.dump", resume=newer, **common)
-    # the two logs one after the other read as the log of the uninterrupted run, the
-    # appended dump (frames after the restart file written twice) as its dump
-    joined = parse_log(first.output + second.output)["thermo"]
-    plain = parse_log(whole.output)["thermo"]
-    assert np.array_equal(joined.time, plain.time)
-    assert np.allclose(joined.total, plain.total, rtol=1e-10, atol=0.0)
-    frames = latest_frames(read_dump(killed / "impact.dump"))
+    second = run_deck(IMPACT, killed, tend=8e-9, dump="resumed.dump", resume=newer, **common)
+    assert "heat of viscosity and sliding restored" in second.output
+    # the two logs one after the other read as the log of the uninterrupted run (rows
+    # after the restart file replaced, heat totals carried over), the dumps merged as its dump
+    joined, plain = parse_log(first.output + second.output), parse_log(whole.output)
+    assert np.array_equal(joined["thermo"].time, plain["thermo"].time)
+    assert np.allclose(joined["thermo"].total, plain["thermo"].total, rtol=1e-10, atol=0.0)
+    assert joined["viscous_share"] == pytest.approx(plain["viscous_share"], rel=1e-10)
+    assert joined["sliding_share"] == pytest.approx(plain["sliding_share"], rel=1e-10)
+    restart_time = float(parse_log(second.output)["thermo"].time[0])
+    assert 0.0 < restart_time < 5e-9
+    merge_resumed_dump(killed / "impact.dump", killed / "resumed.dump", restart_time)
+    frames = read_dump(killed / "impact.dump")
     assert [f.time for f in frames] == [f.time for f in read_dump(straight / "impact.dump")]
     a = read_dump(straight / "impact.dump")[-1]
     b = frames[-1]

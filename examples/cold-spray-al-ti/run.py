@@ -9,8 +9,8 @@ Writes the dumps, the figures (paper Figs. 6-9 as PNG) and key_numbers.txt to DI
 evaluates the dump and log already in DIR without running; of a run that stopped after
 20 ns it gives the numbers up to 20 ns and the energy change up to the stop. --resume
 continues a stopped run in DIR from its restart file impact.restart.a (or .b), with the
-variables given (e.g. --var artstress=0.3): the dump and log.txt are appended to, and the
-output of the new run replaces that of the stopped run from the restart file's time on.
+variables given (e.g. --var artstress=0.3): its log is appended to log.txt and its dump
+frames replace those of impact.dump from the restart file's time on.
 """
 
 from __future__ import annotations
@@ -28,11 +28,12 @@ import numpy as np  # noqa: E402
 
 from axisph.dump import read_dump  # noqa: E402
 from axisph.impact import (AL, PAPER, R_STAR, T_C, frame_at, key_numbers,  # noqa: E402
-                           latest_frames, parse_log)
+                           merge_resumed_dump, parse_log)
 from axisph.runner import run_lammps  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 RESUMED = "run.py: resumed from impact.restart."
+RESUMED_DUMP = "impact.resumed.dump"    # the dump of a resumed run, merged into impact.dump
 
 
 def field(ax, frame, values, title, cmap="viridis", label=""):
@@ -148,6 +149,8 @@ def main() -> None:
         if not restart.exists() or not (out / "log.txt").exists():
             raise SystemExit(f"--resume {args.resume}: no {restart.name} and log.txt in {out}")
         variables["resume"] = args.resume
+        variables["dump"] = RESUMED_DUMP
+        (out / RESUMED_DUMP).unlink(missing_ok=True)
         earlier = (out / "log.txt").read_text()
     stopped = ""
     if args.analyse:
@@ -161,13 +164,18 @@ def main() -> None:
         (out / "log.txt").write_text(
             earlier + (f"{RESUMED}{args.resume} with {' '.join(args.var)}\n" if earlier else "")
             + result.output)
+        if args.resume and (out / RESUMED_DUMP).exists():
+            # the frames from the restart file's time (this run's first thermo row) on
+            # come from this run
+            t_restart = float(parse_log(result.output)["thermo"].time[0])
+            merge_resumed_dump(out / "impact.dump", out / RESUMED_DUMP, t_restart)
         if result.returncode != 0 or result.error:
             raise SystemExit(f"the impact run failed after {result.wall:.1f} s:\n"
                              f"{result.output[-3000:]}\n(evaluate what it reached with "
                              "--analyse)")
         output, wall = (out / "log.txt").read_text(), result.wall
     log = parse_log(output)
-    frames = latest_frames(read_dump(out / "impact.dump"))
+    frames = read_dump(out / "impact.dump")
     if frames[-1].time < log["t0"] + 19.9e-9:
         raise SystemExit("the run did not reach 20 ns after contact: no key numbers")
     numbers = key_numbers(frames, log)

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from pathlib import Path
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -25,6 +26,10 @@ class Thermo:
     total: np.ndarray
     rate_mean: np.ndarray
     rate_max: np.ndarray
+
+
+# printed by fix axisph when a restart file gives back the heat totals
+RESTORED = "Fix axisph: heat of viscosity and sliding restored from the restart file"
 
 
 def parse_log(output: str) -> Dict[str, object]:
@@ -54,23 +59,43 @@ def parse_log(output: str) -> Dict[str, object]:
                     rate_mean=data[:, 6], rate_max=data[:, 7])
     # the kinetic energy at contact is printed at contact (older logs: with the shares)
     kinetic = re.search(r"axisph (?:contact|energy): kinetic0 (\S+)", output)
-    shares = re.search(r"axisph energy: (?:kinetic0 \S+ )?viscous (\S+) sliding (\S+)", output)
+    shares = re.findall(r"axisph energy: (?:kinetic0 \S+ )?viscous (\S+) sliding (\S+)", output)
     heat = dict(viscous_share=float("nan"), sliding_share=float("nan"))
-    if shares is not None and kinetic is not None:
+    # the totals of the last part; a part read from a restart file that did not carry them
+    # (older files) counts only its own heat
+    last_part = output.split("Reading restart file")[-1]
+    complete = last_part is output or RESTORED in last_part
+    if shares and kinetic is not None and complete:
         ke0 = float(kinetic.group(1))
-        heat = dict(viscous_share=float(shares.group(1)) / ke0,
-                    sliding_share=float(shares.group(2)) / ke0)
+        heat = dict(viscous_share=float(shares[-1][0]) / ke0,
+                    sliding_share=float(shares[-1][1]) / ke0)
     return dict(heat, level=int(info.group(1)), case=info.group(2), conduction=info.group(3),
                 dx=float(info.group(4)), t0=0.0, gap_time=float(info.group(5)),
                 n_al=int(info.group(6)),
                 n_ti=int(info.group(7)), thermo=thermo)
 
 
-def latest_frames(frames: List[Frame]) -> List[Frame]:
-    """The frames of a dump that a resumed run appended to: of the frames with the same
-    step the last one written, in the order of their steps."""
-    by_step = {f.step: f for f in frames}
-    return [by_step[step] for step in sorted(by_step)]
+def merge_resumed_dump(dump: Path, resumed: Path, t_restart: float) -> None:
+    """Append the frames of a resumed run (file ``resumed``, removed) to ``dump``, which
+    keeps its frames before ``t_restart``, the time of the restart file: the frames the
+    resumed run wrote again replace those of the stopped run."""
+    def frames(path: Path) -> List[Tuple[float, str]]:
+        # a frame of dump_modify time yes begins with its ITEM: TIME line
+        blocks = re.split(r"(?m)^(?=ITEM: TIME$)", path.read_text())
+        out = []
+        for block in blocks:
+            time = re.match(r"ITEM: TIME\n(\S+)\n", block)
+            if time is None:
+                if block.strip():
+                    raise ValueError(f"{path}: a dump without times (dump_modify time yes)")
+                continue
+            out.append((float(time.group(1)), block))
+        return out
+
+    kept = [block for time, block in frames(dump) if time < t_restart]
+    new = [block for _, block in frames(resumed)]
+    dump.write_text("".join(kept + new))
+    resumed.unlink()
 
 
 def frame_at(frames: List[Frame], t: float) -> Frame:

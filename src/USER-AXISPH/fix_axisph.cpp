@@ -21,6 +21,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -140,6 +141,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix axisph axisymmetric: x is the radius and cannot be periodic");
 
   time_integrate = 1;
+  restart_global = 1;
   vector_flag = 1;
   size_vector = 12;
   global_freq = 1;
@@ -166,6 +168,30 @@ FixAxisph::~FixAxisph()
   if (id_state && modify->nfix && modify->get_fix_by_id(id_state)) modify->delete_fix(id_state);
   delete[] id_state;
   memory->destroy(peratom);
+}
+
+/* ----------------------------------------------------------------------
+   the heat put in by the viscosity and the contact sliding so far goes into
+   restart files, so that a resumed run continues the totals
+------------------------------------------------------------------------- */
+
+void FixAxisph::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[2] = {heat_viscous, heat_sliding};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+void FixAxisph::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  heat_viscous = list[0];
+  heat_sliding = list[1];
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Fix axisph: heat of viscosity and sliding restored from the restart "
+                        "file\n");
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,6 +22,8 @@ class FixAxisph : public Fix {
   FixAxisph(class LAMMPS *, int, char **);
   ~FixAxisph() override;
   int setmask() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   void post_constructor() override;
   void init() override;
   void setup_pre_force(int) override;

@@ -810,11 +810,11 @@ template <int AXISYM, int CONSERVE, int FORCES> void PairAxisph::mechanics_pairs
 }
 
 /* ----------------------------------------------------------------------
-   the momentum sums of atom i with the atoms of its own body (direct pairs,
-   no artificial stress), added to both atoms: the body of mechanics_pairs
-   for the atoms away from the axis, without branches, so that the compiler
-   vectorises it; a listed pair beyond the support or with another body gets
-   a zero kernel gradient and adds zeros
+   the momentum sums of atom i with the atoms of its own body (direct pairs;
+   ART = 1: with the artificial stress), added to both atoms: the body of
+   mechanics_pairs for the atoms away from the axis, without branches, so
+   that the compiler vectorises it; a listed pair beyond the support or with
+   another body gets a zero kernel gradient and adds zeros
 ------------------------------------------------------------------------- */
 
 template <int AXISYM, int CONSERVE, int ART>

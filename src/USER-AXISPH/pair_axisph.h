@@ -100,7 +100,9 @@ class PairAxisph : public Pair {
   double *dtemp;    // dT/dt of owned atoms
   double *press;    // pressure of owned and ghost atoms
   double *csound;   // longitudinal sound speed of owned and ghost atoms
-  double **msum;    // raw sums: du/dz, dv/dr, du/dr, dv/dz, f_z, f_r, viscous heating
+  // raw sums: du/dz, dv/dr, du/dr, dv/dz (0-3), f_z, f_r, viscous heating (4-6), contact
+  // Shepard sum and sliding heating (7-8)
+  double **msum;
   double **strain;  // strain rates and spin of owned atoms
   double *avheat;   // viscous heating of owned atoms
   double *slideheat;    // heating of owned atoms by the contact force along the interface
