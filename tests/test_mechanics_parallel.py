@@ -37,9 +37,11 @@ def worst(a, b):
     return err
 
 
-@pytest.mark.parametrize("nprocs,newton", [(2, "on"), (2, "off"), (1, "off")])
-def test_impact_independent_of_ranks_and_newton(tmp_path: Path, nprocs: int, newton: str) -> None:
-    common = dict(dx=0.5e-6, tend=6e-9, tdump=2e-9)
+@pytest.mark.parametrize("nprocs,newton,artstress",
+                         [(2, "on", 0.0), (2, "off", 0.0), (1, "off", 0.0), (2, "on", 0.3)])
+def test_impact_independent_of_ranks_and_newton(tmp_path: Path, nprocs: int, newton: str,
+                                                artstress: float) -> None:
+    common = dict(dx=0.5e-6, tend=6e-9, tdump=2e-9, artstress=artstress)
     run_deck(SPHERE, tmp_path, dump="ref.dump", **common)
     run_deck(SPHERE, tmp_path, nprocs=nprocs, dump="other.dump", newton=newton, **common)
     a = by_start(read_dump(tmp_path / "ref.dump"))
