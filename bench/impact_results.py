@@ -80,7 +80,8 @@ def level8_section(cols) -> list:
     for key, label, paper in ROWS:
         if not any(key in d for _, d in runs):
             continue
-        cells = [f"{d[key]:.4g}" if key in d else "-" for _, d in cmp + runs]
+        cells = [f"{d[key]:.4g}" if d.get(key) == d.get(key) and key in d else "-"
+                 for _, d in cmp + runs]
         lines.append(f"| {label} | {paper} | " + " | ".join(cells) + " |")
     ends = ", ".join(f"{name}: {d['t_end_ns']:.1f} ns" for name, d in runs if "t_end_ns" in d)
     lines += ["", f"(Energy change up to the last dump of each level-8 run; {ends}.)", ""]

@@ -375,6 +375,14 @@ def write_doc(args, lattice, scaling, l8, rows):
                     f"step; {art['loop']}). {art['note']}",
                     "",
                 ]
+                if "per_step_vector_s" in art:
+                    lines += [
+                        f"The cost per step at level 8 from the same restart file, 2 ranks "
+                        f"(`{art['per_step_command']}`, this build): "
+                        f"{art['per_step_vector_s']:.3f} s with the artificial stress in the "
+                        f"vectorised loop, {art['per_step_plain_s']:.3f} s without it.",
+                        "",
+                    ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
@@ -399,6 +407,14 @@ def write_doc(args, lattice, scaling, l8, rows):
     full8 = ROOT / "docs" / "data" / "level8-full-run.json"
     if measured8:
         l8_wall, l8_how = measured8["wall"], "measured, full run"
+    elif full8.exists() and "per_step_vector_s" in json.loads(full8.read_text()).get(
+            "resumed_artstress", {}):
+        run = json.loads(full8.read_text())
+        art = run["resumed_artstress"]
+        steps = run["steps_to_contact"] + art["last_step"]
+        l8_wall = art["per_step_vector_s"] * steps
+        l8_how = (f"with artstress 0.3, which reaches 40 ns: {steps} steps at "
+                  f"{art['per_step_vector_s']:.3f} s, the cost per step measured at 12.8 ns")
     elif full8.exists():
         run = json.loads(full8.read_text())
         l8_wall = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
