@@ -368,11 +368,12 @@ def write_doc(args, lattice, scaling, l8, rows):
             if art:
                 lines += [
                     f"Resumed from the same restart file with the artificial stress "
-                    f"(`{art['command']}`, commit {art['commit']}): it passes the jet tip and "
-                    f"reaches {art['time_after_contact_ns']:.1f} ns, steps {art['first_step']} "
-                    f"to {art['last_step']} in {art['wall_s'] / 60:.1f} minutes "
-                    f"({art['wall_s'] / (art['last_step'] - art['first_step']):.3f} s per "
-                    f"step; {art['loop']}). {art['note']}",
+                    f"(`{art['command']}`, commit {art['commit']}): it passes the first stop "
+                    f"and reaches {art['time_after_contact_ns']:.1f} ns, steps "
+                    f"{art['first_step']} to {art['last_step']} in {art['wall_s'] / 60:.1f} "
+                    f"minutes ({art['wall_s'] / (art['last_step'] - art['first_step']):.3f} s "
+                    f"per step; {art['loop']}), where it stops: '{art['stopped']}'. "
+                    f"{art['note']}",
                     "",
                 ]
                 if "per_step_vector_s" in art:
@@ -411,10 +412,13 @@ def write_doc(args, lattice, scaling, l8, rows):
             "resumed_artstress", {}):
         run = json.loads(full8.read_text())
         art = run["resumed_artstress"]
-        steps = run["steps_to_contact"] + art["last_step"]
-        l8_wall = art["per_step_vector_s"] * steps
-        l8_how = (f"with artstress 0.3, which reaches 40 ns: {steps} steps at "
-                  f"{art['per_step_vector_s']:.3f} s, the cost per step measured at 12.8 ns")
+        steps = run["steps_to_contact"] + 40e-9 / run["time_step_s"]
+        l8_wall = art["per_step_plain_s"] * steps
+        l8_how = (f"not reached: the run stops at {run['time_after_contact_ns']:.1f} ns, at "
+                  f"{art['time_after_contact_ns']:.1f} ns with artstress 0.3; estimate: "
+                  f"{steps:.0f} steps at {art['per_step_plain_s']:.3f} s, the cost per step "
+                  f"measured at 12.8 ns ({art['per_step_vector_s'] * steps / 60:.0f} min with "
+                  "the artificial stress)")
     elif full8.exists():
         run = json.loads(full8.read_text())
         l8_wall = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
