@@ -51,6 +51,15 @@ LEVEL8 = [
 ]
 
 
+def max_change(runs) -> float:
+    """Largest relative difference in percent of the 20 ns numbers of two level-8 runs."""
+    if len(runs) < 2:
+        return float("nan")
+    a, b = runs[0][1], runs[1][1]
+    keys = [k for k, _, _ in ROWS if k in a and k in b and k.endswith(("20ns", "20ns_C", "_nm"))]
+    return max(100 * abs(b[k] - a[k]) / abs(a[k]) for k in keys)
+
+
 def level8_section(cols) -> list:
     runs = [(name, json.loads(path.read_text())) for name, path in LEVEL8 if path.exists()]
     if not runs:
@@ -70,9 +79,13 @@ def level8_section(cols) -> list:
         "the gradient correction raised to qmin = 0.05 it stops at the same step. Resumed "
         "instead with the artificial stress (eps = 0.3, n = 4; `python "
         "examples/cold-spray-al-ti/run.py --level 8 --resume a --var artstress=0.3 --var "
-        "restart=0`, which appends to the stopped run's dump and log), it passes the jet tip "
-        "and reaches 40 ns. The performance page has the wall times. Numbers "
-        "(`run.py --level 8 --analyse` in each folder, saved in docs/data/impact-M2-level8*.json):",
+        "restart=0` does this, joining the stopped run's dump and log) it passes the first "
+        "stop and stops at 30.6 ns, again at the tip of the jet, now at r = 43.8 um (a "
+        "negative temperature; likely cause: the work of the artificial stress is counted as "
+        "heat, and unlike the viscosity's it can be negative, large in the stretched tip). "
+        "So 40 ns is not reached at level 8; the performance page has the wall times. Numbers "
+        "up to 20 ns (`run.py --level 8 --analyse` in each folder, saved in "
+        "docs/data/impact-M2-level8*.json; the energy change is up to the stop):",
         "",
         "| quantity | paper | " + " | ".join(name for name, _ in cmp + runs) + " |",
         "|---|---|" + "---|" * (len(cmp) + len(runs)),
@@ -84,7 +97,9 @@ def level8_section(cols) -> list:
                  for _, d in cmp + runs]
         lines.append(f"| {label} | {paper} | " + " | ".join(cells) + " |")
     ends = ", ".join(f"{name}: {d['t_end_ns']:.1f} ns" for name, d in runs if "t_end_ns" in d)
-    lines += ["", f"(Energy change up to the last dump of each level-8 run; {ends}.)", ""]
+    lines += ["", f"(Energy change up to the last dump of each level-8 run; {ends}. The "
+              "artificial stress from 12.8 ns changes the 20 ns numbers of level 8 by at most "
+              f"{max_change(runs):.1f} %.)", ""]
     return lines
 
 
@@ -132,8 +147,9 @@ def main() -> None:
         "",
         "- **Resolution.** The ladder page shows the trends: the temperature at r* falls with "
         "every level (by less from level 6 to 7 than before) and the particle keeps "
-        "flattening, so even the finest numbers here are not fully converged. Level 8 runs to "
-        "40 ns only with the artificial stress (above).",
+        "flattening, so even the finest numbers here are not fully converged. Level 8 stops "
+        "before 40 ns at the molten tip of the rim jet, with or without the artificial stress "
+        "(above).",
         "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
