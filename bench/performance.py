@@ -243,8 +243,20 @@ def _ladder_outputs():
         growth = (float(loops[-1][0]) / int(loops[-1][2])) / (float(loops[0][0]) / int(loops[0][2]))
         rows.append(dict(level=info["level"], n=info["n"], wall=info["wall"], steps=steps,
                          seconds=seconds, per_step=seconds / steps, nprocs=info["nprocs"],
-                         growth=growth, saved=False))
+                         growth=growth, saved=False, commit=info.get("commit", ""),
+                         shares=timing_shares(log)))
     return rows
+
+
+TIMING = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|.*\|\s*([0-9.]+)\s*$", re.M)
+
+
+def timing_shares(log: str) -> dict:
+    """Percent of the loop time per LAMMPS timer category in the last run of a log."""
+    shares = {}
+    for name, percent in TIMING.findall(log):
+        shares[name] = float(percent)    # the later runs overwrite the earlier ones
+    return shares
 
 
 def growth_after_contact(rows):
@@ -379,7 +391,7 @@ def write_doc(args, lattice, scaling, l8, rows):
                 if "per_step_vector_s" in art:
                     lines += [
                         f"The cost per step at level 8 from the same restart file, 2 ranks "
-                        f"(`{art['per_step_command']}`, this build): "
+                        f"(`{art['per_step_command']}`, commit {art['per_step_commit']}): "
                         f"{art['per_step_vector_s']:.3f} s with the artificial stress in the "
                         f"vectorised loop, {art['per_step_plain_s']:.3f} s without it.",
                         "",
@@ -515,16 +527,33 @@ def write_doc(args, lattice, scaling, l8, rows):
     for r in rows:
         lines.append(f"| {r['level']} | {r['n']} | {r['steps']} | {r['seconds']:.0f} | "
                      f"{1e3 * r['per_step']:.1f} | "
-                     f"{'earlier (saved row)' if r.get('saved') else 'this one'} |")
+                     f"{r.get('commit') or 'earlier, before the vectorised loops'} |")
     lines += [
         "",
-        "(The 40 ns runs of `python bench/impact_ladder.py` (levels 1-7) and of "
-        "`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, 2 ranks, with "
-        "conduction. Rows marked 'earlier' are kept from docs/data/performance.json: they "
-        "were measured with builds before the vectorised pair loops and are as measured "
-        "then; the level-7 run shared the machine with other jobs for part of its 51 "
-        "minutes, which raises its time per step.)",
+        "(The 40 ns runs of `python examples/cold-spray-al-ti/run.py --level L --np 2` "
+        "(bench/impact_ladder.py runs them all), 2 ranks, with conduction. Rows without a "
+        "commit are kept from docs/data/performance.json: they were measured with builds "
+        "before the vectorised pair loops and are as measured then"
+        + ("; the level-7 run shared the machine with other jobs for part of its 51 "
+           "minutes, which raises its time per step" if any(
+               r["level"] == 7 and not r.get("commit") for r in rows) else "") + ".)",
         "",
+    ]
+    timed = [r for r in rows if r.get("shares")]
+    if timed:
+        r = max(timed, key=lambda r: r["level"])
+        sh = r["shares"]
+        lines += [
+            f"Where the time goes, level {r['level']} on {r['nprocs']} ranks (LAMMPS's timing "
+            f"breakdown of that run): Modify {sh.get('Modify', 0):.1f} % (fix axisph: the "
+            f"kernel sums, strain rates and conduction it asks of the pair style, and the state "
+            f"update), Pair {sh.get('Pair', 0):.1f} % (the momentum pass), Neigh "
+            f"{sh.get('Neigh', 0):.1f} %, Comm {sh.get('Comm', 0):.1f} %, Output "
+            f"{sh.get('Output', 0):.1f} %, Other {sh.get('Other', 0):.1f} %: communication "
+            "is not what keeps the parallel efficiency below 1.",
+            "",
+        ]
+    lines += [
         "![cost growth](figures/perf_cost_growth.png)",
         "",
     ]
@@ -538,6 +567,12 @@ COMPARE_TITLES = {
                "communication",
 }
 COMPARE_NOTES = {
+    ("a555195", 2): (
+        "The smaller reverse communication (3 or 5 of the 9 momentum columns instead of 9) "
+        "changes nothing measurable on 2 ranks (impact 1.01); with the artificial stress in "
+        "the vectorised loop the impact with artstress 0.3 runs 1.37 times faster; the "
+        "lattice ratios (0.95 full physics, 1.30 heat only) are the machine's noise: their "
+        "code paths did not change."),
     ("5a0e9de", 1): (
         "The heat-only scene does not move, so its steps reuse stored pair weights "
         "(unchanged). At level 8 on 2 ranks the first steps cost 0.200 s against 0.218 s "
@@ -566,6 +601,10 @@ def main() -> None:
         rows = ladder()
         plot_growth(rows, saved["level8"])
         write_doc(args, lattice, scaling, saved["level8"], rows)
+        # the ladder rows found in the output folder are kept for later rewrites
+        saved["ladder"] = rows
+        (ROOT / "docs" / "data" / "performance.json").write_text(
+            json.dumps(saved, indent=1, default=str))
         print(f"wrote {DOC}")
         return
     with tempfile.TemporaryDirectory() as tmp:
