@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
+import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -51,6 +52,17 @@ LEVEL8 = [
 ]
 
 
+def same_source(commits) -> str:
+    """A remark if the recorded commits have the same plugin, package and deck sources."""
+    known = sorted({c for c in commits if c and not c.endswith("-modified")})
+    if len(known) < 2:
+        return ""
+    paths = ["src", "python", "examples/cold-spray-al-ti"]
+    same = all(subprocess.run(["git", "-C", str(ROOT), "diff", "--quiet", known[0], c, "--",
+                               *paths]).returncode == 0 for c in known[1:])
+    return (f" ({', '.join(known)} differ only outside {', '.join(paths)})" if same else "")
+
+
 def max_change(runs) -> float:
     """Largest relative difference in percent of the 20 ns numbers of two level-8 runs."""
     if len(runs) < 2:
@@ -68,7 +80,7 @@ def level8_section(cols) -> list:
     lines = [
         "## Level 8",
         "",
-        "The paper's finest level, 368 196 particles, was run once "
+        "The paper's finest level, 368 196 particles, was run once from the start "
         "(`python examples/cold-spray-al-ti/run.py --level 8 --np 2`): it stopped at 23.2 ns "
         "after contact on the density check, at the tip of the jet that leaves the rim along "
         "the plate (an Al particle at r = 30.3 um, 1331 m/s, 977 K in the 20 ns dump: molten, "
@@ -97,7 +109,8 @@ def level8_section(cols) -> list:
                  for _, d in cmp + runs]
         lines.append(f"| {label} | {paper} | " + " | ".join(cells) + " |")
     ends = ", ".join(f"{name}: {d['t_end_ns']:.1f} ns" for name, d in runs if "t_end_ns" in d)
-    lines += ["", f"(Energy change up to the last dump of each level-8 run; {ends}. The "
+    lines += ["", f"(The energy change of a level-8 run is up to its stop, from its thermo "
+              f"output; the last dumps: {ends}. The "
               "artificial stress from 12.8 ns changes the 20 ns numbers of level 8 by at most "
               f"{max_change(runs):.1f} %.)", ""]
     return lines
@@ -131,7 +144,8 @@ def main() -> None:
         f"{' '.join(map(str, args.nocond_levels))}`. The paper shows its figures at level 8 and "
         "calls level 7 converged; level 8 has its own section below. Definitions: "
         "`python/axisph/impact.py`. The runs were made with the builds of commits "
-        + ", ".join(f"{d.get('commit') or 'unrecorded'} ({name})" for name, d in cols) + ".",
+        + ", ".join(f"{d.get('commit') or 'unrecorded'} ({name})" for name, d in cols)
+        + same_source([d.get("commit", "") for _, d in cols]) + ".",
         "",
         "| quantity | paper | " + " | ".join(name for name, _ in cols) + " |",
         "|---|---|" + "---|" * len(cols),
