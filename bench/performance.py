@@ -531,9 +531,10 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [
         "",
         "(The 40 ns runs of `python examples/cold-spray-al-ti/run.py --level L --np 2` "
-        "(bench/impact_ladder.py runs them all), 2 ranks, with conduction. Rows without a "
-        "commit are kept from docs/data/performance.json: they were measured with builds "
-        "before the vectorised pair loops and are as measured then"
+        "(bench/impact_ladder.py runs them all), 2 ranks, with conduction"
+        + ("; rows without a commit are kept from docs/data/performance.json: they were "
+           "measured with builds before the vectorised pair loops and are as measured then"
+           if any(not r.get("commit") for r in rows) else "")
         + ("; the level-7 run shared the machine with other jobs for part of its 51 "
            "minutes, which raises its time per step" if any(
                r["level"] == 7 and not r.get("commit") for r in rows) else "") + ".)",
