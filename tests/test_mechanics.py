@@ -373,3 +373,73 @@ def test_vectorised_and_pairwise_loops_agree(tmp_path: Path) -> None:
     # the artificial stress acts in the tensile block
     a, b = frames[0.0, "vector"], frames[0.3, "vector"]
     assert np.max(np.abs(a["vy"] - b["vy"])) > 1e-6 * np.max(np.abs(a["vy"]))
+
+
+CAVITATION = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.5e-6 origin 0.5 0.5 0.0
+region box block 0 16 0 16 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+neighbor 0.1e-6 bin
+fix sph all axisph planar 0.5e-6 temp 600 motion none dtmax 1e-12
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength constant 0.3e9 {pmin}
+variable vx atom 1e8*(x-4e-6)
+variable vy atom 1e8*(y-4e-6)
+velocity all set v_vx v_vy 0 units box
+dump d all custom 500 cav.dump id x y d_rho d_temp f_sph[3] f_sph[8] f_sph[9] f_sph[10]
+dump_modify d format float %.17g
+run 2000
+"""
+
+
+def mie_pressure(rho, temp, k=73e9, gamma=2.0, cv=880.0, rho0=2700.0, t0=293.15):
+    return k * (1.0 - rho0 / rho) + gamma * rho * cv * (temp - t0)
+
+
+def cavitation_energy(rho, temp, pmin, k=73e9, cv=880.0, rho0=2700.0, t0=293.15):
+    """e_cold of the matrix, which stays at the density where the pressure is pmin."""
+    lo, hi = 0.5 * rho0, 1.5 * rho0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mie_pressure(mid, temp) < pmin else (lo, mid)
+    matrix = max(rho, 0.5 * (lo + hi))
+    return 0.5 * k / rho0 * (1.0 - rho0 / matrix) ** 2 + cv * (temp - t0)
+
+
+def test_cavitation_keeps_pmin_and_books_the_void_work(tmp_path: Path) -> None:
+    # fixed particles with the velocity field v = a (x - x0): the interior sees exactly
+    # div v = 2a, a material point stretched until it cavitates at the cutoff pmin
+    pmin = -1e9
+    frames = {}
+    for name, keyword in (("cut", f"pmin {pmin}"), ("plain", "")):
+        work = tmp_path / name
+        work.mkdir()
+        result = run_text(CAVITATION.format(pmin=keyword), work)
+        assert result.returncode == 0, result.output[-2000:]
+        frames[name] = read_dump(work / "cav.dump")
+    inner = lambda f: (np.abs(f["x"] - 4e-6) < 1.2e-6) & (np.abs(f["y"] - 4e-6) < 1.2e-6)
+    first, mid, last = frames["cut"][0], frames["cut"][2], frames["cut"][-1]
+    a, b = inner(mid), inner(last)
+    assert np.allclose(mid["d_rho"][a], first["d_rho"][a] * (1.0 - 2e8 * 1e-12) ** 1000, rtol=1e-9)
+    # the stretch goes far past cavitation: bulk density 0.67 rho0, the pressure stays pmin
+    # and the cavitated matrix carries no deviatoric stress
+    assert np.all(last["d_rho"][b] < 0.7 * 2700.0)
+    assert np.allclose(last["f_sph[3]"][b], pmin, rtol=1e-12)
+    assert np.all(last["f_sph[8]"][b] == 0.0) and np.all(last["f_sph[10]"][b] == 0.0)
+    # first law between the two frames, both cavitated: e rises by -pmin (1/rho' - 1/rho),
+    # e(rho, T) with the matrix at the density where p(rho_m, T) = pmin
+    assert np.all(mid["f_sph[3]"][a] == pmin)
+    gain = -pmin * (1.0 / last["d_rho"][b] - 1.0 / mid["d_rho"][a])
+    assert np.allclose(last["f_sph[9]"][b] - mid["f_sph[9]"][a], gain, rtol=1e-9)
+    for rho, temp, e in zip(last["d_rho"][b], last["d_temp"][b], last["f_sph[9]"][b]):
+        assert cavitation_energy(rho, temp, pmin) == pytest.approx(e, rel=1e-9)
+    # opening the voids heats: T rises although the material expands
+    assert np.all(last["d_temp"][b] > mid["d_temp"][a] + 100.0)
+    # without the cutoff the same stretch puts the material under tens of GPa of tension
+    plain = frames["plain"][-1]
+    assert np.all(plain["f_sph[3]"][inner(plain)] < 20 * pmin)

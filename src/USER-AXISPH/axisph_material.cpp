@@ -15,6 +15,8 @@ using namespace LAMMPS_NS;
 using namespace Axisph;
 
 static constexpr char CMD[] = "pair_coeff axisph";
+static constexpr int MAX_ITER = 50;
+static constexpr double TOLERANCE = 1.0e-13;
 
 /* ---------------------------------------------------------------------- */
 
@@ -39,16 +41,33 @@ double Material::sound_speed(double rho) const
 }
 
 /* ----------------------------------------------------------------------
-   p(rho, T) = 0:  Gamma C_V dT rho^2 + K rho - K rho0 = 0
+   e(rho, T) = e_cold(max(rho, rho_cav(T))) + C_V (T - T0) = e, by fixed-point iteration:
+   d e_cold / dT through the thermal expansion of the matrix is a small part of C_V
 ------------------------------------------------------------------------- */
 
-double Material::zero_pressure_density(double temp) const
+double Material::temperature(double rho, double e, double temp) const
+{
+  for (int k = 0; k < MAX_ITER; k++) {
+    const double next = tref + (e - cold_energy(matrix_density(rho, temp))) / cv;
+    const bool done = fabs(next - temp) <= TOLERANCE * fabs(next);
+    temp = next;
+    if (done) break;
+  }
+  return temp;
+}
+
+/* ----------------------------------------------------------------------
+   p(rho, T) = p:  Gamma C_V dT rho^2 + (K - p) rho - K rho0 = 0
+------------------------------------------------------------------------- */
+
+double Material::density_at_pressure(double p, double temp) const
 {
   if (!eos.active) return rho0;
   const double a = eos.gamma * cv * (temp - tref);
-  if (a == 0.0) return rho0;
+  if (a == 0.0 && p == 0.0) return rho0;
   const double k = eos.bulk;
-  return 2.0 * k * rho0 / (k + sqrt(k * k + 4.0 * a * k * rho0));
+  const double b = k - p;
+  return 2.0 * k * rho0 / (b + sqrt(std::max(b * b + 4.0 * a * k * rho0, 0.0)));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -82,7 +101,7 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
   Error *error = lmp->error;
   const Reader read(lmp, narg, arg);
   Material mat;
-  bool have_rho0 = false, have_cv = false, have_shear = false;
+  bool have_rho0 = false, have_cv = false, have_shear = false, have_pmin = false;
 
   int iarg = 0;
   while (iarg < narg) {
@@ -109,6 +128,10 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
       mat.eos.bulk = read.value(iarg, 2, "bulk modulus K");
       mat.eos.gamma = read.value(iarg, 3, "Grueneisen coefficient");
       iarg += 4;
+    } else if (key == "pmin") {
+      mat.eos.pmin = read.value(iarg, 1, "tensile cutoff");
+      have_pmin = true;
+      iarg += 2;
     } else if (key == "shear") {
       mat.shear = read.value(iarg, 1, "shear modulus");
       have_shear = true;
@@ -155,6 +178,10 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
 
   if (have_shear && !mat.eos.active)
     error->all(FLERR, "{}: shear needs an equation of state (keyword eos)", CMD);
+  if (have_pmin && !mat.eos.active)
+    error->all(FLERR, "{}: pmin needs an equation of state (keyword eos)", CMD);
+  if (have_pmin && !(mat.eos.pmin <= 0.0 && std::isfinite(mat.eos.pmin)))
+    error->all(FLERR, "{}: pmin must be a tension (<= 0), got {}", CMD, mat.eos.pmin);
   if (mat.eos.active) {
     if (mat.eos.bulk <= 0.0)
       error->all(FLERR, "{}: bulk modulus K must be > 0, got {}", CMD, mat.eos.bulk);

@@ -5,6 +5,8 @@
 #ifndef LMP_AXISPH_MATERIAL_H
 #define LMP_AXISPH_MATERIAL_H
 
+#include <algorithm>
+#include <limits>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -23,11 +25,15 @@ struct Conduction {
 };
 
 // cold + thermal equation of state (paper section 1):
-// p = K (1 - rho0/rho) + Gamma rho C_V (T - T0),  e_cold = K/(2 rho0) (1 - rho0/rho)^2
+// p = K (1 - rho0/rho) + Gamma rho C_V (T - T0),  e_cold = K/(2 rho0) (1 - rho0/rho)^2;
+// with a tensile cutoff pmin the material cavitates where this p would fall below pmin
 struct EquationOfState {
   bool active = false;
   double bulk = 0.0;     // bulk modulus K
   double gamma = 0.0;    // Grueneisen coefficient
+  double pmin = -std::numeric_limits<double>::infinity();    // tensile cutoff
+
+  bool cutoff() const { return pmin > -std::numeric_limits<double>::infinity(); }
 };
 
 // yield stress of the deviatoric stress (paper eq. 3, or a constant)
@@ -53,25 +59,40 @@ struct Material {
   EquationOfState eos;
   Strength strength;
 
+  // pressure at density rho: the equation of state, not below the tensile cutoff
   double pressure(double rho, double temp) const
   {
-    return eos.bulk * (1.0 - rho0 / rho) + eos.gamma * rho * cv * (temp - tref);
+    const double p = eos.bulk * (1.0 - rho0 / rho) + eos.gamma * rho * cv * (temp - tref);
+    return std::max(p, eos.pmin);
   }
-  double cold_pressure(double rho) const { return eos.bulk * (1.0 - rho0 / rho); }
   double cold_energy(double rho) const
   {
     const double s = 1.0 - rho0 / rho;
     return 0.5 * eos.bulk / rho0 * s * s;
   }
-  // specific internal energy e = e_cold + C_V (T - T0)
+  // specific internal energy e = e_cold + C_V (T - T0), e_cold of the matrix
   double energy(double rho, double temp) const
   {
-    return (eos.active ? cold_energy(rho) : 0.0) + cv * (temp - tref);
+    return (eos.active ? cold_energy(matrix_density(rho, temp)) : 0.0) + cv * (temp - tref);
+  }
+  // temperature of specific energy e at density rho (start the iteration at temp)
+  double temperature(double rho, double e, double temp) const;
+  // density at which the equation of state gives pressure p at temperature T
+  double density_at_pressure(double p, double temp) const;
+  // density of zero pressure at temperature T (thermal expansion of the cold + thermal EOS)
+  double zero_pressure_density(double temp) const { return density_at_pressure(0.0, temp); }
+  // below the cavitation density the pressure is pmin and voids open: the matrix keeps
+  // this density and carries no deviatoric stress (0 without a cutoff)
+  double cavitation_density(double temp) const
+  {
+    return eos.cutoff() ? density_at_pressure(eos.pmin, temp) : 0.0;
+  }
+  double matrix_density(double rho, double temp) const
+  {
+    return eos.cutoff() ? std::max(rho, cavitation_density(temp)) : rho;
   }
   // longitudinal sound speed sqrt((K + 4 mu / 3) / rho)
   double sound_speed(double rho) const;
-  // density of zero pressure at temperature T (thermal expansion of the cold + thermal EOS)
-  double zero_pressure_density(double temp) const;
 };
 
 // parse the "keyword value ..." list of a pair_coeff I I line into a material

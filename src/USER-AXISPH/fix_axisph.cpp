@@ -20,6 +20,7 @@
 #include "pair_axisph.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -419,7 +420,8 @@ void FixAxisph::check_state()
                  tag[i], temp[i], step, now, kappa1, kappa2);
     if (!(rmass[i] > 0.0))
       error->one(FLERR, "Fix axisph: atom {} has mass {} (must be > 0)", tag[i], rmass[i]);
-    const double ratio = rho[i] / pair->material(type[i]).rho0;
+    const auto &mat = pair->material(type[i]);
+    const double ratio = mat.matrix_density(rho[i], temp[i]) / mat.rho0;
     if (!std::isfinite(rho[i]) || (mech && (ratio < rho_lo || ratio > rho_hi)) || rho[i] <= 0.0)
       error->one(FLERR,
                  "Fix axisph: atom {} has density {} = {:.4g} rho0 at step {} (t = {:.6g}), outside "
@@ -644,6 +646,8 @@ void FixAxisph::update_mechanics(int i, double dt)
   const double div = ezz + err + ett;
   const double mu = mat.shear;
   const double szz0 = szz, srr0 = srr, szr0 = szr;
+  const double rho_new = rho * (1.0 - dt * div);
+  const double rho_cav = mat.cavitation_density(temp);
 
   if (mu > 0.0) {
     // Jaumann rate (eq. 1): the spin term as the exact rotation by omega_zr dt, which
@@ -656,7 +660,7 @@ void FixAxisph::update_mechanics(int i, double dt)
 
     const double stt = -(szz + srr);
     const double sigeq = sqrt(1.5 * (szz * szz + srr * srr + stt * stt + 2.0 * szr * szr));
-    const double yield = mat.strength.yield(epsp, epsdotp, temp);
+    const double yield = (rho_new < rho_cav) ? 0.0 : mat.strength.yield(epsp, epsdotp, temp);
     if (sigeq > yield) {
       const double scale = (sigeq > 0.0) ? yield / sigeq : 0.0;
       szz *= scale;
@@ -675,8 +679,15 @@ void FixAxisph::update_mechanics(int i, double dt)
   // heating is added with the forces:  C_V dT/dt = p_T rho_dot / rho^2 + S : eps_dot / rho
   const double mzz = 0.5 * (szz + szz0), mrr = 0.5 * (srr + srr0), mzr = 0.5 * (szr + szr0);
   const double power = mzz * ezz + mrr * err - (mzz + mrr) * ett + 2.0 * mzr * ezr;
-  temp += dt * (power / (rho * mat.cv) - mat.eos.gamma * (temp - mat.tref) * div);
-  rho *= 1.0 - dt * div;
+  if (rho < rho_cav || rho_new < rho_cav) {
+    // cavitated at the start or the end of the step: the matrix keeps its cavitation
+    // density and voids open against pmin; the temperature from the energy balance
+    const double work = power / rho - mat.pressure(rho, temp) * (1.0 / rho_new - 1.0 / rho) / dt;
+    temp = mat.temperature(rho_new, mat.energy(rho, temp) + dt * work, temp);
+  } else {
+    temp += dt * (power / (rho * mat.cv) - mat.eos.gamma * (temp - mat.tref) * div);
+  }
+  rho = rho_new;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -818,9 +829,9 @@ void FixAxisph::fill_peratom()
     out[5] = stt - p;
     out[6] = szr[i];
     out[7] = sqrt(1.5 * (szz[i] * szz[i] + srr[i] * srr[i] + stt * stt + 2.0 * szr[i] * szr[i]));
-    out[9] = (mat.strength.kind == Axisph::Strength::ELASTIC)
-        ? 0.0
-        : mat.strength.yield(epsp[i], epsdotp[i], temp[i]);
+    const bool strong = (mat.strength.kind != Axisph::Strength::ELASTIC) &&
+        !(rho[i] < mat.cavitation_density(temp[i]));
+    out[9] = strong ? mat.strength.yield(epsp[i], epsdotp[i], temp[i]) : 0.0;
   }
 }
 
