@@ -443,3 +443,51 @@ def test_cavitation_keeps_pmin_and_books_the_void_work(tmp_path: Path) -> None:
     # without the cutoff the same stretch puts the material under tens of GPa of tension
     plain = frames["plain"][-1]
     assert np.all(plain["f_sph[3]"][inner(plain)] < 20 * pmin)
+
+
+DISC = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.25e-6 origin 0.5 0.5 0.0
+region box block -60 60 -60 60 -0.5 0.5
+create_box 1 box
+region disc sphere 0 0 0 5e-6 units box
+create_atoms 1 region disc
+neighbor 0.05e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph planar 0.25e-6 temp 600 kappa1 0.15
+pair_style axisph
+pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength constant 0.3e9 &
+  pmin -1e9
+variable vx atom 1e8*x
+variable vy atom 1e8*y
+velocity all set v_vx v_vy 0 units box
+compute pmin all reduce min f_sph[3]
+variable done equal time>=5e-9
+fix stop all halt 1 v_done > 0 error continue
+thermo_style custom step time f_sph[4] f_sph[6] c_pmin
+thermo_modify format float %.12g
+thermo 50
+run 100000
+"""
+
+
+def test_cavitating_disc_keeps_energy(tmp_path: Path) -> None:
+    # a hot disc flung apart at 500 m/s: its core cavitates (half the kinetic energy
+    # goes into opening voids) and recollapses; the viscous heat that enters cavitated
+    # particles must expand their matrix too, or kinetic plus internal energy grows
+    result = run_text(DISC, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    rows = []
+    for line in result.output.splitlines():
+        words = line.split()
+        if len(words) == 5 and words[0].isdigit():
+            rows.append([float(w) for w in words])
+    step, time, kinetic, total, pmin = np.array(rows).T
+    assert time[-1] > 4.5e-9
+    assert np.min(pmin) == -1e9 and np.sum(pmin == -1e9) > 0.5 * len(pmin)
+    assert np.min(kinetic) < 0.05 * kinetic[0]
+    # measured: -0.30 % of the initial kinetic energy at kappa1 0.15, -0.75 % at 0.3
+    assert np.max(np.abs(total - total[0])) < 0.01 * kinetic[0]

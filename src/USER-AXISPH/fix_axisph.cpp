@@ -474,7 +474,6 @@ void FixAxisph::final_integrate()
   const double dt = update->dt;
   double **v = atom->v;
   double **f = atom->f;
-  double *temp = temperature();
   const double *rmass = atom->rmass;
   const double *avheat = pair->viscous_heating();
   const double *slideheat = pair->sliding_heating();
@@ -485,7 +484,7 @@ void FixAxisph::final_integrate()
   double local[2] = {0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    temp[i] += dt * (avheat[i] + slideheat[i]) / pair->material(type[i]).cv;
+    add_heat(i, dt * (avheat[i] + slideheat[i]) / pair->material(type[i]).cv);
     local[0] += dt * atom->rmass[i] * avheat[i];
     local[1] += dt * atom->rmass[i] * slideheat[i];
     if (!(mask[i] & motionbit)) continue;
@@ -509,7 +508,6 @@ void FixAxisph::final_integrate()
 void FixAxisph::advance_state()
 {
   const double dt = update->dt;
-  double *temp = temperature();
   const double *dtemp = pair->temperature_rate();
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -523,7 +521,7 @@ void FixAxisph::advance_state()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (mech) update_mechanics(i, dt);
-    if (heat) temp[i] += dt * dtemp[i];
+    if (heat) add_heat(i, dt * dtemp[i]);
   }
 }
 
@@ -623,7 +621,23 @@ void FixAxisph::finish_stages(bool mech)
   if (mech)
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) update_mechanics(i, update->dt);
-  for (int i = 0; i < nlocal; i++) temp[i] += ycur[i] - t0[i];
+  for (int i = 0; i < nlocal; i++) add_heat(i, ycur[i] - t0[i]);
+}
+
+/* ----------------------------------------------------------------------
+   heat dq = C_V dT into atom i; in a cavitated atom it also expands the
+   matrix (its cavitation density falls with T), which takes part of dq
+------------------------------------------------------------------------- */
+
+void FixAxisph::add_heat(int i, double dtemp)
+{
+  double &t = temperature()[i];
+  const double rho = density()[i];
+  const auto &mat = pair->material(atom->type[i]);
+  if (rho < mat.cavitation_density(t))
+    t = mat.temperature(rho, mat.energy(rho, t) + mat.cv * dtemp, t + dtemp);
+  else
+    t += dtemp;
 }
 
 /* ----------------------------------------------------------------------

@@ -93,6 +93,7 @@ class FixAxisph : public Fix {
   void advance_state();
   void conduction_stages(bool mech);
   void finish_stages(bool mech);
+  void add_heat(int i, double dtemp);
   void update_mechanics(int i, double dt);
   void sum_energies(double &, double &, double &) const;
 };
