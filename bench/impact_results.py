@@ -43,12 +43,15 @@ def load(tag: str):
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-# the level-8 runs: the first (stopped at 23 ns) and the one resumed from its restart
-# file with the artificial stress (saved by run.py --analyse of each output folder)
+# the level-8 runs: the first (stopped at 23 ns) and the ones resumed from its restart
+# file with the artificial stress and with a tensile cutoff (saved by run.py --analyse of
+# each output folder)
 LEVEL8 = [
     ("level 8", ROOT / "docs" / "data" / "impact-M2-level8.json"),
     ("level 8, artstress 0.3 from 12.8 ns", ROOT / "docs" / "data"
      / "impact-M2-level8-artstress.json"),
+    ("level 8, pmin -2 GPa from 12.8 ns", ROOT / "docs" / "data"
+     / "impact-M2-level8-pmin.json"),
 ]
 
 
@@ -63,11 +66,8 @@ def same_source(commits) -> str:
     return (f" ({', '.join(known)} differ only outside {', '.join(paths)})" if same else "")
 
 
-def max_change(runs) -> float:
+def max_change(a: dict, b: dict) -> float:
     """Largest relative difference in percent of the 20 ns numbers of two level-8 runs."""
-    if len(runs) < 2:
-        return float("nan")
-    a, b = runs[0][1], runs[1][1]
     keys = [k for k, _, _ in ROWS if k in a and k in b and k.endswith(("20ns", "20ns_C", "_nm"))]
     return max(100 * abs(b[k] - a[k]) / abs(a[k]) for k in keys)
 
@@ -109,10 +109,11 @@ def level8_section(cols) -> list:
                  for _, d in cmp + runs]
         lines.append(f"| {label} | {paper} | " + " | ".join(cells) + " |")
     ends = ", ".join(f"{name}: {d['t_end_ns']:.1f} ns" for name, d in runs if "t_end_ns" in d)
+    changes = ", ".join(f"{name[len('level 8, '):]} by {max_change(runs[0][1], d):.1f} %"
+                        for name, d in runs[1:])
     lines += ["", f"(The energy change of a level-8 run is up to its stop, from its thermo "
-              f"output; the last dumps: {ends}. The "
-              "artificial stress from 12.8 ns changes the 20 ns numbers of level 8 by at most "
-              f"{max_change(runs):.1f} %.)", ""]
+              f"output; the last dumps: {ends}. Against the first run the 20 ns numbers "
+              f"change with {changes}.)", ""]
     return lines
 
 

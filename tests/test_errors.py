@@ -100,12 +100,16 @@ CASES.update({
                            "eos"),
     "shear without eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 shear 1e9\n"),
                           "shear needs an equation of state"),
-    "pmin without eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 pmin -1e9\n"),
+    "pmin without eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 pmin -1e9 0.1\n"),
                          "pmin needs an equation of state"),
-    "positive pmin": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 pmin 1e9\n"),
+    "positive pmin": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 pmin 1e9 0.1\n"),
                       "pmin must be a tension (<= 0), got 1000000000"),
     "pmin value missing": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 pmin\n"),
                            "pmin (tensile cutoff)"),
+    "pmin voids missing": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 "
+                                       "pmin -1e9\n"), "pmin (void volume of separation)"),
+    "zero pmin voids": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 "
+                                    "pmin -1e9 0\n"), "pmin void volume must be > 0, got 0"),
     "strength without shear": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 "
                                            "strength constant 1e8\n"),
                                "a strength model needs eos and shear > 0"),

@@ -35,9 +35,9 @@ double Strength::yield(double epsp, double epsdotp, double temp) const
 
 /* ---------------------------------------------------------------------- */
 
-double Material::sound_speed(double rho) const
+double Material::sound_speed(double rho, double temp) const
 {
-  return sqrt((eos.bulk + 4.0 * shear / 3.0) / rho);
+  return sqrt((eos.bulk + 4.0 * shear / 3.0) / matrix_density(rho, temp));
 }
 
 /* ----------------------------------------------------------------------
@@ -130,8 +130,9 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
       iarg += 4;
     } else if (key == "pmin") {
       mat.eos.pmin = read.value(iarg, 1, "tensile cutoff");
+      mat.eos.voids = read.value(iarg, 2, "void volume of separation");
       have_pmin = true;
-      iarg += 2;
+      iarg += 3;
     } else if (key == "shear") {
       mat.shear = read.value(iarg, 1, "shear modulus");
       have_shear = true;
@@ -182,6 +183,8 @@ Material Axisph::parse_material(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "{}: pmin needs an equation of state (keyword eos)", CMD);
   if (have_pmin && !(mat.eos.pmin <= 0.0 && std::isfinite(mat.eos.pmin)))
     error->all(FLERR, "{}: pmin must be a tension (<= 0), got {}", CMD, mat.eos.pmin);
+  if (have_pmin && !(mat.eos.voids > 0.0 && std::isfinite(mat.eos.voids)))
+    error->all(FLERR, "{}: pmin void volume must be > 0, got {}", CMD, mat.eos.voids);
   if (mat.eos.active) {
     if (mat.eos.bulk <= 0.0)
       error->all(FLERR, "{}: bulk modulus K must be > 0, got {}", CMD, mat.eos.bulk);

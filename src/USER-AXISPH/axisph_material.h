@@ -32,6 +32,7 @@ struct EquationOfState {
   double bulk = 0.0;     // bulk modulus K
   double gamma = 0.0;    // Grueneisen coefficient
   double pmin = -std::numeric_limits<double>::infinity();    // tensile cutoff
+  double voids = 0.0;    // void volume, per matrix volume, at which the tension is gone
 
   bool cutoff() const { return pmin > -std::numeric_limits<double>::infinity(); }
 };
@@ -59,11 +60,14 @@ struct Material {
   EquationOfState eos;
   Strength strength;
 
-  // pressure at density rho: the equation of state, not below the tensile cutoff
+  // pressure at density rho: the equation of state, or in a cavitated particle the
+  // tension pmin, which falls linearly to 0 as the voids grow to eos.voids of the matrix
   double pressure(double rho, double temp) const
   {
     const double p = eos.bulk * (1.0 - rho0 / rho) + eos.gamma * rho * cv * (temp - tref);
-    return std::max(p, eos.pmin);
+    if (p >= eos.pmin) return p;
+    const double voids = cavitation_density(temp) / rho - 1.0;
+    return eos.pmin * std::max(1.0 - voids / eos.voids, 0.0);
   }
   double cold_energy(double rho) const
   {
@@ -81,8 +85,8 @@ struct Material {
   double density_at_pressure(double p, double temp) const;
   // density of zero pressure at temperature T (thermal expansion of the cold + thermal EOS)
   double zero_pressure_density(double temp) const { return density_at_pressure(0.0, temp); }
-  // below the cavitation density the pressure is pmin and voids open: the matrix keeps
-  // this density and carries no deviatoric stress (0 without a cutoff)
+  // below the cavitation density voids open: the matrix keeps this density and carries
+  // no deviatoric stress (0 without a cutoff)
   double cavitation_density(double temp) const
   {
     return eos.cutoff() ? density_at_pressure(eos.pmin, temp) : 0.0;
@@ -91,8 +95,8 @@ struct Material {
   {
     return eos.cutoff() ? std::max(rho, cavitation_density(temp)) : rho;
   }
-  // longitudinal sound speed sqrt((K + 4 mu / 3) / rho)
-  double sound_speed(double rho) const;
+  // longitudinal sound speed sqrt((K + 4 mu / 3) / rho_matrix)
+  double sound_speed(double rho, double temp) const;
 };
 
 // parse the "keyword value ..." list of a pair_coeff I I line into a material

@@ -906,6 +906,7 @@ void FixAxisph::update_timestep()
 {
   const double h = pair->smoothing_length();
   double *rho = density();
+  const double *temp = temperature();
   double **v = atom->v;
   int *type = atom->type;
   int *mask = atom->mask;
@@ -919,7 +920,7 @@ void FixAxisph::update_timestep()
     const auto &mat = pair->material(type[i]);
     if (mech) {
       const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]);
-      local[0] = std::min(local[0], h / (speed + mat.sound_speed(rho[i])));
+      local[0] = std::min(local[0], h / (speed + mat.sound_speed(rho[i], temp[i])));
     }
     if (pair->heat_active() && mat.conduction.active())
       local[1] = std::min(local[1], h * h * rho[i] * mat.cv / mat.conduction.lambda);

@@ -525,7 +525,7 @@ void PairAxisph::update_pressure()
     const Material &m = mat[type[i]];
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
     press[i] = m.pressure(rho[i], temp[i]);
-    csound[i] = m.sound_speed(rho[i]);
+    csound[i] = m.sound_speed(rho[i], temp[i]);
 
     double *row = pairdata[i];
     const double rw = weighted ? x[i][0] : 1.0;
