@@ -102,7 +102,8 @@ CASES.update({
                           "shear needs an equation of state"),
     "pmin without eos": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 pmin -1e9 0.1\n"),
                          "pmin needs an equation of state"),
-    "positive pmin": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 pmin 1e9 0.1\n"),
+    "positive pmin": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 "
+                                  "pmin 1e9 0.1\n"),
                       "pmin must be a tension (<= 0), got 1000000000"),
     "pmin value missing": (deck(coeffs="pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 pmin\n"),
                            "pmin (tensile cutoff)"),

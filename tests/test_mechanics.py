@@ -384,6 +384,8 @@ lattice sq 0.5e-6 origin 0.5 0.5 0.0
 region box block 0 16 0 16 -0.5 0.5
 create_box 1 box
 create_atoms 1 box
+region inner block 3.1e-6 4.9e-6 3.1e-6 4.9e-6 INF INF units box
+group inner region inner
 neighbor 0.1e-6 bin
 fix sph all axisph planar 0.5e-6 temp 600 motion none dtmax 1e-12
 pair_style axisph
@@ -391,8 +393,8 @@ pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength constant 
 variable vx atom 1e8*(x-4e-6)
 variable vy atom 1e8*(y-4e-6)
 velocity all set v_vx v_vy 0 units box
-dump d all custom 500 cav.dump id x y d_rho d_temp f_sph[3] f_sph[8] f_sph[9] f_sph[10]
-dump_modify d format float %.17g
+dump d inner custom 1 cav.dump id d_rho d_temp f_sph[3] f_sph[8] f_sph[9] f_sph[10]
+dump_modify d format float %.17g sort id
 run 2000
 """
 
@@ -401,48 +403,61 @@ def mie_pressure(rho, temp, k=73e9, gamma=2.0, cv=880.0, rho0=2700.0, t0=293.15)
     return k * (1.0 - rho0 / rho) + gamma * rho * cv * (temp - t0)
 
 
-def cavitation_energy(rho, temp, pmin, k=73e9, cv=880.0, rho0=2700.0, t0=293.15):
-    """e_cold of the matrix, which stays at the density where the pressure is pmin."""
-    lo, hi = 0.5 * rho0, 1.5 * rho0
-    for _ in range(200):
+def cavitation_density(temp, pmin):
+    """The density where the equation of state gives pmin, by bisection."""
+    lo, hi = np.full_like(temp, 1000.0), np.full_like(temp, 4000.0)
+    for _ in range(100):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if mie_pressure(mid, temp) < pmin else (lo, mid)
-    matrix = max(rho, 0.5 * (lo + hi))
-    return 0.5 * k / rho0 * (1.0 - rho0 / matrix) ** 2 + cv * (temp - t0)
+        below = mie_pressure(mid, temp) < pmin
+        lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+    return 0.5 * (lo + hi)
 
 
-def test_cavitation_keeps_pmin_and_books_the_void_work(tmp_path: Path) -> None:
-    # fixed particles with the velocity field v = a (x - x0): the interior sees exactly
-    # div v = 2a, a material point stretched until it cavitates at the cutoff pmin
-    pmin = -1e9
+def test_cavitation_follows_the_separation_law_and_the_first_law(tmp_path: Path) -> None:
+    # fixed particles with the velocity field v = a (x - x0): the inner ones see exactly
+    # div v = 2a, material points stretched through cavitation to full separation
+    pmin, voids = -1e9, 0.1
     frames = {}
-    for name, keyword in (("cut", f"pmin {pmin}"), ("plain", "")):
+    for name, keyword in (("cut", f"pmin {pmin} {voids}"), ("plain", "")):
         work = tmp_path / name
         work.mkdir()
         result = run_text(CAVITATION.format(pmin=keyword), work)
         assert result.returncode == 0, result.output[-2000:]
         frames[name] = read_dump(work / "cav.dump")
-    inner = lambda f: (np.abs(f["x"] - 4e-6) < 1.2e-6) & (np.abs(f["y"] - 4e-6) < 1.2e-6)
-    first, mid, last = frames["cut"][0], frames["cut"][2], frames["cut"][-1]
-    a, b = inner(mid), inner(last)
-    assert np.allclose(mid["d_rho"][a], first["d_rho"][a] * (1.0 - 2e8 * 1e-12) ** 1000, rtol=1e-9)
-    # the stretch goes far past cavitation: bulk density 0.67 rho0, the pressure stays pmin
-    # and the cavitated matrix carries no deviatoric stress
-    assert np.all(last["d_rho"][b] < 0.7 * 2700.0)
-    assert np.allclose(last["f_sph[3]"][b], pmin, rtol=1e-12)
-    assert np.all(last["f_sph[8]"][b] == 0.0) and np.all(last["f_sph[10]"][b] == 0.0)
-    # first law between the two frames, both cavitated: e rises by -pmin (1/rho' - 1/rho),
-    # e(rho, T) with the matrix at the density where p(rho_m, T) = pmin
-    assert np.all(mid["f_sph[3]"][a] == pmin)
-    gain = -pmin * (1.0 / last["d_rho"][b] - 1.0 / mid["d_rho"][a])
-    assert np.allclose(last["f_sph[9]"][b] - mid["f_sph[9]"][a], gain, rtol=1e-9)
-    for rho, temp, e in zip(last["d_rho"][b], last["d_temp"][b], last["f_sph[9]"][b]):
-        assert cavitation_energy(rho, temp, pmin) == pytest.approx(e, rel=1e-9)
-    # opening the voids heats: T rises although the material expands
-    assert np.all(last["d_temp"][b] > mid["d_temp"][a] + 100.0)
+    cut = frames["cut"]
+    rho = np.array([f["d_rho"] for f in cut])
+    temp = np.array([f["d_temp"] for f in cut])
+    p = np.array([f["f_sph[3]"] for f in cut])
+    e = np.array([f["f_sph[9]"] for f in cut])
+    assert rho.shape == (2001, 16)
+    assert np.allclose(rho[-1], rho[0] * (1.0 - 2e8 * 1e-12) ** 2000, rtol=1e-9)
+    # the pressure: the equation of state down to pmin, then pmin (1 - void share / voids)
+    rho_c = cavitation_density(temp, pmin)
+    share = rho_c / rho - 1.0
+    cavitated = rho < rho_c
+    expected = np.where(cavitated, pmin * np.maximum(1.0 - share / voids, 0.0),
+                        mie_pressure(rho, temp))
+    assert np.allclose(p, expected, rtol=1e-9, atol=1e-6 * abs(pmin))
+    assert cavitated[-1].all() and np.all(p >= pmin) and np.all(p[-1] == 0.0)
+    assert np.any((p > 0.9 * pmin) & (p < 0.1 * pmin))     # passed through the softening
+    # cavitated matrix: no deviatoric stress, no yield stress
+    last = cut[-1]
+    assert np.all(last["f_sph[8]"] == 0.0) and np.all(last["f_sph[10]"] == 0.0)
+    # first law in every step within cavitation: de = -p d(1/rho), with
+    # e = e_cold(max(rho, rho_c(T))) + C_V (T - T0) (measured: to 1e-11)
+    steps = cavitated[:-1] & cavitated[1:]
+    work = -p[:-1] * (1.0 / rho[1:] - 1.0 / rho[:-1])
+    assert np.allclose((e[1:] - e[:-1])[steps], work[steps], rtol=1e-8, atol=1e-6)
+    assert work[steps].sum() > 0.0
+    matrix = np.maximum(rho, rho_c)
+    energy = 0.5 * 73e9 / 2700.0 * (1.0 - 2700.0 / matrix) ** 2 + 880.0 * (temp - 293.15)
+    assert np.allclose(e[cavitated], energy[cavitated], rtol=1e-9)
+    # opening the voids heats by the work of the tension; once separated, nothing changes
+    separated = p == 0.0
+    assert np.all(temp[-1] > temp[np.argmax(cavitated[:, 0]), 0])
+    assert np.all(np.diff(temp, axis=0)[separated[:-1] & separated[1:]] == 0.0)
     # without the cutoff the same stretch puts the material under tens of GPa of tension
-    plain = frames["plain"][-1]
-    assert np.all(plain["f_sph[3]"][inner(plain)] < 20 * pmin)
+    assert np.all(frames["plain"][-1]["f_sph[3]"] < 20 * pmin)
 
 
 DISC = """
@@ -460,7 +475,7 @@ neigh_modify every 1 delay 0 check yes
 fix sph all axisph planar 0.25e-6 temp 600 kappa1 0.15
 pair_style axisph
 pair_coeff 1 1 rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength constant 0.3e9 &
-  pmin -1e9
+  pmin -1e9 0.1
 variable vx atom 1e8*x
 variable vy atom 1e8*y
 velocity all set v_vx v_vy 0 units box
@@ -475,9 +490,9 @@ run 100000
 
 
 def test_cavitating_disc_keeps_energy(tmp_path: Path) -> None:
-    # a hot disc flung apart at 500 m/s: its core cavitates (half the kinetic energy
-    # goes into opening voids) and recollapses; the viscous heat that enters cavitated
-    # particles must expand their matrix too, or kinetic plus internal energy grows
+    # a hot disc flung apart at 500 m/s: its core cavitates and tears apart; the viscous
+    # heat that enters cavitated particles must expand their matrix too, or kinetic plus
+    # internal energy grows
     result = run_text(DISC, tmp_path)
     assert result.returncode == 0, result.output[-2000:]
     rows = []
@@ -486,8 +501,7 @@ def test_cavitating_disc_keeps_energy(tmp_path: Path) -> None:
         if len(words) == 5 and words[0].isdigit():
             rows.append([float(w) for w in words])
     step, time, kinetic, total, pmin = np.array(rows).T
-    assert time[-1] > 4.5e-9
-    assert np.min(pmin) == -1e9 and np.sum(pmin == -1e9) > 0.5 * len(pmin)
-    assert np.min(kinetic) < 0.05 * kinetic[0]
-    # measured: -0.30 % of the initial kinetic energy at kappa1 0.15, -0.75 % at 0.3
+    assert time[-1] > 4e-9
+    assert np.all(pmin >= -1e9) and np.min(pmin) < -0.9e9
+    # measured: +0.30 % of the initial kinetic energy
     assert np.max(np.abs(total - total[0])) < 0.01 * kinetic[0]

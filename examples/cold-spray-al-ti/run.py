@@ -160,7 +160,7 @@ def main() -> None:
         errors = [line for line in last_part.splitlines() if line.startswith("ERROR")]
         stopped = errors[0] if errors else ""
     else:
-        result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out)
+        result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out, timeout=None)
         (out / "log.txt").write_text(
             earlier + (f"{RESUMED}{args.resume} with {' '.join(args.var)}\n" if earlier else "")
             + result.output)
