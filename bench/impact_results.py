@@ -72,6 +72,31 @@ def max_change(a: dict, b: dict) -> float:
     return max(100 * abs(b[k] - a[k]) / abs(a[k]) for k in keys)
 
 
+def cutoff_sentence(runs: dict) -> str:
+    """What the level-8 run resumed with the tensile cutoff did."""
+    cut = runs.get("level 8, pmin -2 GPa from 12.8 ns")
+    record = ROOT / "docs" / "data" / "level8-full-run.json"
+    partial = json.loads(record.read_text()).get("resumed_pmin") if record.exists() else None
+    if cut is None and partial:
+        return ("Resumed instead with the tensile cutoff of both materials (pmin = -2 GPa, the "
+                f"tension gone at a void share of 0.1; `{partial['command']}`; pair_style "
+                "axisph doc), the molten jet tip cavitates and tears instead of stretching "
+                f"under tens of GPa, and the run passes both stops: it reached "
+                f"{partial['time_after_contact_ns']:.1f} ns, {partial['ended']}. "
+                f"{partial['note']}")
+    if cut is None:
+        return "So 40 ns is not reached at level 8."
+    head = ("Resumed instead with the tensile cutoff of both materials (pmin = -2 GPa, the "
+            "tension gone at a void share of 0.1; `run.py --level 8 --resume a --var "
+            "pmin=-2e9`; pair_style axisph doc), the molten jet tip cavitates and tears "
+            "instead of stretching under tens of GPa")
+    if cut.get("stopped"):
+        return head + f", and the run stops at {cut['t_end_ns']:.1f} ns: '{cut['stopped']}'."
+    return (head + f": the run reaches 40 ns, so level 8 has 40 ns numbers only with this "
+            "cutoff, which the paper's model does not have (at level 3 it changes the key "
+            "numbers by 0.2 % to 6 %, docs/impact-sensitivity.md).")
+
+
 def level8_section(cols) -> list:
     runs = [(name, json.loads(path.read_text())) for name, path in LEVEL8 if path.exists()]
     if not runs:
@@ -95,7 +120,7 @@ def level8_section(cols) -> list:
         "stop and stops at 30.6 ns, again at the tip of the jet, now at r = 43.8 um (a "
         "negative temperature; likely cause: the work of the artificial stress is counted as "
         "heat, and unlike the viscosity's it can be negative, large in the stretched tip). "
-        "So 40 ns is not reached at level 8; the performance page has the wall times. Numbers "
+        + cutoff_sentence(dict(runs)) + " The performance page has the wall times. Numbers "
         "up to 20 ns (`run.py --level 8 --analyse` in each folder, saved in "
         "docs/data/impact-M2-level8*.json; the energy change is up to the stop):",
         "",

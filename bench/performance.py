@@ -396,6 +396,17 @@ def write_doc(args, lattice, scaling, l8, rows):
                         f"vectorised loop, {art['per_step_plain_s']:.3f} s without it.",
                         "",
                     ]
+            for key in ("resumed_pmin_constant", "resumed_pmin"):
+                cut = run.get(key)
+                if cut:
+                    lines += [
+                        f"Resumed from the same restart file with the tensile cutoff "
+                        f"(`{cut['command']}`, commit {cut['commit']}; {cut['model']}): steps "
+                        f"{cut['first_step']} to {cut['last_step']}, "
+                        f"{cut['time_after_contact_ns']:.1f} ns after contact: {cut['ended']}. "
+                        f"{cut['note']}",
+                        "",
+                    ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
@@ -418,8 +429,17 @@ def write_doc(args, lattice, scaling, l8, rows):
     coarse = [r for r in rows if r["level"] <= 7]
     ladder_wall = sum(r["wall"] for r in coarse)
     full8 = ROOT / "docs" / "data" / "level8-full-run.json"
+    cut = json.loads(full8.read_text()).get("resumed_pmin", {}) if full8.exists() else {}
     if measured8:
         l8_wall, l8_how = measured8["wall"], "measured, full run"
+    elif cut.get("time_after_contact_ns", 0.0) >= 40.0:
+        run = json.loads(full8.read_text())
+        first = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
+            run["steps_to_contact"] + cut["first_step"])
+        l8_wall = first + cut["wall_s"]
+        l8_how = (f"reached only with the tensile cutoff from 12.8 ns: {first / 60:.0f} min for "
+                  f"the steps to 12.8 ns at the first run's cost per step, plus "
+                  f"{cut['wall_s'] / 60:.0f} min measured for the rest")
     elif full8.exists() and "per_step_vector_s" in json.loads(full8.read_text()).get(
             "resumed_artstress", {}):
         run = json.loads(full8.read_text())
