@@ -430,9 +430,15 @@ def test_cavitation_follows_the_separation_law_and_the_first_law(tmp_path: Path)
     p = np.array([f["f_sph[3]"] for f in cut])
     e = np.array([f["f_sph[9]"] for f in cut])
     assert rho.shape == (2001, 16)
-    assert np.allclose(rho[-1], rho[0] * (1.0 - 2e8 * 1e-12) ** 2000, rtol=1e-9)
-    # the pressure: the equation of state down to pmin, then pmin (1 - void share / voids)
+    # continuity down to the separation density rho_c / (1 + voids), where it stops
     rho_c = cavitation_density(temp, pmin)
+    rho_sep = rho_c / (1.0 + voids)
+    stretched = rho[:-1] * (1.0 - 2e8 * 1e-12)
+    held = np.maximum(stretched, np.minimum(rho[:-1], rho_sep[:-1]))
+    assert np.allclose(rho[1:], np.where(stretched < rho_sep[:-1], held, stretched), rtol=1e-12)
+    assert np.allclose(rho[-1], rho_sep[-1], rtol=1e-12)
+    assert np.all(rho[-1] > rho[0] * (1.0 - 2e8 * 1e-12) ** 2000)
+    # the pressure: the equation of state down to pmin, then pmin (1 - void share / voids)
     share = rho_c / rho - 1.0
     cavitated = rho < rho_c
     expected = np.where(cavitated, pmin * np.maximum(1.0 - share / voids, 0.0),
@@ -456,6 +462,7 @@ def test_cavitation_follows_the_separation_law_and_the_first_law(tmp_path: Path)
     separated = p == 0.0
     assert np.all(temp[-1] > temp[np.argmax(cavitated[:, 0]), 0])
     assert np.all(np.diff(temp, axis=0)[separated[:-1] & separated[1:]] == 0.0)
+    assert np.all(np.diff(rho, axis=0)[separated[:-1] & separated[1:]] == 0.0)
     # without the cutoff the same stretch puts the material under tens of GPa of tension
     assert np.all(frames["plain"][-1]["f_sph[3]"] < 20 * pmin)
 

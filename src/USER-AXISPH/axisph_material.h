@@ -91,6 +91,12 @@ struct Material {
   {
     return eos.cutoff() ? density_at_pressure(eos.pmin, temp) : 0.0;
   }
+  // below the separation density the voids have taken all tension (p = 0): a separated
+  // particle, a fragment whose bulk density no longer measures its matrix
+  double separation_density(double temp) const
+  {
+    return eos.cutoff() ? cavitation_density(temp) / (1.0 + eos.voids) : 0.0;
+  }
   double matrix_density(double rho, double temp) const
   {
     return eos.cutoff() ? std::max(rho, cavitation_density(temp)) : rho;

@@ -660,8 +660,12 @@ void FixAxisph::update_mechanics(int i, double dt)
   const double div = ezz + err + ett;
   const double mu = mat.shear;
   const double szz0 = szz, srr0 = srr, szr0 = szr;
-  const double rho_new = rho * (1.0 - dt * div);
   const double rho_cav = mat.cavitation_density(temp);
+  // continuity, except that a separated particle does not expand further: its neighbours
+  // move away from a fragment, not from a matrix with growing voids (p = 0, no work)
+  double rho_new = rho * (1.0 - dt * div);
+  const double rho_sep = mat.separation_density(temp);
+  if (rho_new < rho_sep) rho_new = std::max(rho_new, std::min(rho, rho_sep));
 
   if (mu > 0.0) {
     // Jaumann rate (eq. 1): the spin term as the exact rotation by omega_zr dt, which
