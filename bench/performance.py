@@ -292,6 +292,34 @@ def plot_growth(rows, l8):
     plt.close(fig)
 
 
+def scaling_limits_lines() -> list:
+    """What bench/scaling_limits.py found keeps 2 ranks below full efficiency."""
+    path = ROOT / "docs" / "data" / "scaling-limits.json"
+    if not path.exists():
+        return []
+    d = json.loads(path.read_text())
+    text = (
+        f"What the efficiency is made of (`{d['command']}`, a run of its own; best of the "
+        f"repeats): level {d['level']} alone on 1 rank {d['alone']:.2f} s; two independent "
+        f"1-rank runs at the same time {d['beside']:.2f} s each, so that a core running beside "
+        f"another works at {d['machine']:.2f} of its lone speed, without any communication "
+        f"or shared work (the two cores share memory bandwidth and caches); on 2 ranks "
+        f"{d['ranks2']:.2f} s: efficiency {d['efficiency']:.2f} = {d['machine']:.2f} "
+        f"(machine) x {d['rest']:.2f} (unequal work of the ranks, communication, waiting).")
+    if d.get("rank_work"):
+        busy = [r["work_samples"] for r in d["rank_work"]]
+        text += (
+            f" Sampled rank by rank with perf (samples in the plugin, LAMMPS and libm: work, "
+            f"not waiting), the ranks do {busy[0]} and {busy[1]} samples of work: the busier "
+            f"rank sets the pace, a work balance of {d['work_balance']:.2f}. The recursive "
+            "bisection splits the atoms evenly, not the work; the functions whose samples "
+            "differ most between the ranks (rank 0 / rank 1): "
+            + "; ".join(f"{x['symbol']} {x['rank0']} / {x['rank1']}" for x in d["differences"])
+            + f". For 90 % efficiency the rest would have to reach "
+            f"{0.9 / d['machine']:.2f}.")
+    return [text, ""]
+
+
 def write_doc(args, lattice, scaling, l8, rows):
     ul = next(r for r in lattice if r["name"].startswith("smd/ulsph"))
     heat_peer = next(r for r in lattice if r["name"].startswith("sph/heat"))
@@ -337,6 +365,7 @@ def write_doc(args, lattice, scaling, l8, rows):
         f"Parallel efficiency on 2 ranks: {s['efficiency']:.2f}.",
         "",
     ]
+    lines += scaling_limits_lines()
     measured8 = next((r for r in rows if r["level"] == 8), None)
     growth = growth_after_contact(rows)
     if l8:
