@@ -467,6 +467,32 @@ def test_cavitation_follows_the_separation_law_and_the_first_law(tmp_path: Path)
     assert np.all(frames["plain"][-1]["f_sph[3]"] < 20 * pmin)
 
 
+STRETCH = CAVITATION.replace("dtmax 1e-12", "dtmax {dt}").replace(
+    "1e8*", "{rate}*").replace("run 2000", "set group all d_rho 2900\nrun {steps}").replace(
+    "custom 1 cav.dump", "custom {steps} cav.dump")
+
+
+def test_a_step_from_compression_into_cavitation_keeps_the_energy_of_its_path(
+        tmp_path: Path) -> None:
+    # compressed to 6.6 GPa and stretched by 5 % per step: one step crosses from the
+    # equation of state into cavitation; its work is split at the cavitation density,
+    # else the compressed pressure works over the whole volume change of the step.
+    # Steps of 1e-12 s against steps of 1e-14 s, to the same time.
+    temps = {}
+    for name, dt, steps in (("coarse", 1e-12, 20), ("fine", 1e-14, 2000)):
+        work = tmp_path / name
+        work.mkdir()
+        result = run_text(STRETCH.format(pmin="pmin -1e9 0.1", dt=dt, rate=2.5e10,
+                                         steps=steps), work)
+        assert result.returncode == 0, result.output[-2000:]
+        first, last = read_dump(work / "cav.dump")
+        assert np.all(first["f_sph[3]"] > 6e9) and np.all(last["f_sph[3]"] == 0.0)
+        temps[name] = last["d_temp"]
+    # measured: 5.5 K apart, first order in the step (2.2 K with steps of 3e-13 s, 0.9 K
+    # with 1e-13 s); unsplit, 34 K too cold
+    assert np.all(np.abs(temps["coarse"] - temps["fine"]) < 10.0)
+
+
 DISC = """
 units si
 dimension 2

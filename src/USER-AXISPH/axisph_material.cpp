@@ -57,6 +57,32 @@ double Material::temperature(double rho, double e, double temp) const
 }
 
 /* ----------------------------------------------------------------------
+   the step is split at the cavitation density rho_cav of the start
+   temperature: above it the equation of state (its cold energy is a state
+   function, the thermal pressure works on the temperature), below it the
+   voids open or close against the pressure of the void law at the start of
+   that part, and the temperature follows from the energy balance; unsplit, a
+   step from a compressed state into cavitation would take the work of the
+   compressed pressure over the whole volume change
+------------------------------------------------------------------------- */
+
+double Material::cavitated_temperature(double rho, double rho_new, double temp, double q) const
+{
+  const double rho_cav = cavitation_density(temp);
+  if (rho >= rho_cav) {
+    // voids open: the equation of state down to rho_cav, then the tension pmin
+    const double t_cav = temp + eos.gamma * (temp - tref) * (rho_cav - rho) / rho;
+    const double work = -eos.pmin * (1.0 / rho_new - 1.0 / rho_cav);
+    return temperature(rho_new, energy(rho_cav, t_cav) + q + work, t_cav);
+  }
+  const double work = -pressure(rho, temp) * (1.0 / std::min(rho_new, rho_cav) - 1.0 / rho);
+  if (rho_new < rho_cav) return temperature(rho_new, energy(rho, temp) + q + work, temp);
+  // voids close: the void law up to rho_cav, then the equation of state
+  const double t_cav = tref + (energy(rho, temp) + work - cold_energy(rho_cav)) / cv;
+  return t_cav + eos.gamma * (t_cav - tref) * (rho_new - rho_cav) / rho_cav + q / cv;
+}
+
+/* ----------------------------------------------------------------------
    p(rho, T) = p:  Gamma C_V dT rho^2 + (K - p) rho - K rho0 = 0
 ------------------------------------------------------------------------- */
 

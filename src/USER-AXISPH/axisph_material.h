@@ -81,6 +81,9 @@ struct Material {
   }
   // temperature of specific energy e at density rho (start the iteration at temp)
   double temperature(double rho, double e, double temp) const;
+  // temperature after a step from rho to rho_new (temp at its start) that starts or ends
+  // below the cavitation density, with the heat q per mass of the deviatoric stress
+  double cavitated_temperature(double rho, double rho_new, double temp, double q) const;
   // density at which the equation of state gives pressure p at temperature T
   double density_at_pressure(double p, double temp) const;
   // density of zero pressure at temperature T (thermal expansion of the cold + thermal EOS)

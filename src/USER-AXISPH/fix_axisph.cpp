@@ -697,13 +697,10 @@ void FixAxisph::update_mechanics(int i, double dt)
   // heating is added with the forces:  C_V dT/dt = p_T rho_dot / rho^2 + S : eps_dot / rho
   const double mzz = 0.5 * (szz + szz0), mrr = 0.5 * (srr + srr0), mzr = 0.5 * (szr + szr0);
   const double power = mzz * ezz + mrr * err - (mzz + mrr) * ett + 2.0 * mzr * ezr;
-  if (rho < rho_cav || rho_new < rho_cav) {
-    // cavitated at the start or the end of the step: the matrix keeps its cavitation
-    // density and voids open against pmin; the temperature from the energy balance
-    const double work = power / rho - mat.pressure(rho, temp) * (1.0 / rho_new - 1.0 / rho) / dt;
-    temp = mat.temperature(rho_new, mat.energy(rho, temp) + dt * work, temp);
-  } else {
+  if (rho >= rho_cav && rho_new >= rho_cav) {
     temp += dt * (power / (rho * mat.cv) - mat.eos.gamma * (temp - mat.tref) * div);
+  } else {
+    temp = mat.cavitated_temperature(rho, rho_new, temp, dt * power / rho);
   }
   rho = rho_new;
 }
