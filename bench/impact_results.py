@@ -52,6 +52,8 @@ LEVEL8 = [
      / "impact-M2-level8-artstress.json"),
     ("level 8, pmin -2 GPa from 12.8 ns", ROOT / "docs" / "data"
      / "impact-M2-level8-pmin.json"),
+    ("level 8, pmin -2 GPa from the start", ROOT / "docs" / "data"
+     / "impact-M2-level8-pmin-full.json"),
 ]
 
 
@@ -97,6 +99,24 @@ def cutoff_sentence(runs: dict) -> str:
             "numbers by 0.2 % to 6 %, docs/impact-sensitivity.md).")
 
 
+def full_cutoff_sentence() -> str:
+    """What the level-8 runs with the tensile cutoff from the start did."""
+    record = ROOT / "docs" / "data" / "level8-full-run.json"
+    if not record.exists():
+        return ""
+    run = json.loads(record.read_text())
+    first, full = run.get("full_pmin_unsplit"), run.get("full_pmin")
+    text = ""
+    if first:
+        text += (f" Run from the start with the cutoff (`{first['command']}`, commit "
+                 f"{first['commit']}), it stopped at {first['time_after_contact_ns']:.1f} ns: "
+                 f"'{first['stopped']}'. {first['note']}")
+    if full:
+        text += (f" Run from the start again with the split step (`{full['command']}`, commit "
+                 f"{full['commit']}): {full['ended']}. {full['note']}")
+    return text
+
+
 def level8_section(cols) -> list:
     runs = [(name, json.loads(path.read_text())) for name, path in LEVEL8 if path.exists()]
     if not runs:
@@ -120,7 +140,8 @@ def level8_section(cols) -> list:
         "stop and stops at 30.6 ns, again at the tip of the jet, now at r = 43.8 um (a "
         "negative temperature; likely cause: the work of the artificial stress is counted as "
         "heat, and unlike the viscosity's it can be negative, large in the stretched tip). "
-        + cutoff_sentence(dict(runs)) + " The performance page has the wall times. Numbers "
+        + cutoff_sentence(dict(runs)) + full_cutoff_sentence()
+        + " The performance page has the wall times. Numbers "
         "up to 20 ns (`run.py --level 8 --analyse` in each folder, saved in "
         "docs/data/impact-M2-level8*.json; the energy change is up to the stop):",
         "",

@@ -436,6 +436,22 @@ def write_doc(args, lattice, scaling, l8, rows):
                         f"{cut['note']}",
                         "",
                     ]
+            first, whole = run.get("full_pmin_unsplit"), run.get("full_pmin")
+            if first:
+                lines += [
+                    f"Run from the start with the tensile cutoff (`{first['command']}`, commit "
+                    f"{first['commit']}): stopped after {first['wall_s'] / 60:.1f} minutes at "
+                    f"step {first['stopped_step']}, {first['time_after_contact_ns']:.2f} ns "
+                    f"after contact: '{first['stopped']}'. {first['note']}",
+                    "",
+                ]
+            if whole:
+                lines += [
+                    f"Run from the start with the step into cavitation split (`{whole['command']}`, "
+                    f"commit {whole['commit']}; wall time by /usr/bin/time): {whole['ended']}. "
+                    f"{whole['note']}",
+                    "",
+                ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
@@ -459,8 +475,13 @@ def write_doc(args, lattice, scaling, l8, rows):
     ladder_wall = sum(r["wall"] for r in coarse)
     full8 = ROOT / "docs" / "data" / "level8-full-run.json"
     cut = json.loads(full8.read_text()).get("resumed_pmin", {}) if full8.exists() else {}
+    whole = json.loads(full8.read_text()).get("full_pmin", {}) if full8.exists() else {}
     if measured8:
         l8_wall, l8_how = measured8["wall"], "measured, full run"
+    elif whole.get("time_after_contact_ns", 0.0) >= 40.0:
+        l8_wall = whole["wall_s"]
+        l8_how = ("measured: one run from the start, with the tensile cutoff pmin -2 GPa, which "
+                  "the paper's model does not have (without it level 8 stops at 23.2 ns)")
     elif cut.get("time_after_contact_ns", 0.0) >= 40.0:
         run = json.loads(full8.read_text())
         first = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
