@@ -482,6 +482,15 @@ def write_doc(args, lattice, scaling, l8, rows):
         l8_wall = whole["wall_s"]
         l8_how = ("measured: one run from the start, with the tensile cutoff pmin -2 GPa, which "
                   "the paper's model does not have (without it level 8 stops at 23.2 ns)")
+    elif whole:
+        per_step = whole["wall_s"] / (whole["steps_to_contact"] + whole["stopped_step"])
+        rest = (40.0 - whole["time_after_contact_ns"]) * 1e-9 / whole["time_step_s"]
+        l8_wall = whole["wall_s"] + rest * per_step
+        l8_how = (f"from the start with the tensile cutoff pmin -2 GPa (not in the paper's "
+                  f"model): stopped at {whole['time_after_contact_ns']:.1f} ns after "
+                  f"{whole['wall_s'] / 60:.0f} min; the remaining {rest:.0f} steps of "
+                  f"{whole['time_step_s']:.3g} s at its mean cost per step "
+                  f"({per_step:.3f} s) make the estimate")
     elif cut.get("time_after_contact_ns", 0.0) >= 40.0:
         run = json.loads(full8.read_text())
         first = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
