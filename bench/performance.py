@@ -311,9 +311,13 @@ def scaling_limits_lines() -> list:
         text += (
             f" Sampled rank by rank with perf (samples in the plugin, LAMMPS and libm: work, "
             f"not waiting), the ranks do {busy[0]} and {busy[1]} samples of work: the busier "
-            f"rank sets the pace, a work balance of {d['work_balance']:.2f}. The recursive "
-            "bisection splits the atoms evenly, not the work; the functions whose samples "
-            "differ most between the ranks (rank 0 / rank 1): "
+            f"rank sets the pace, a work balance of {d['work_balance']:.2f}"
+            + (" (the recursive bisection splits the atoms evenly, not the work)"
+               if d["work_balance"] < 0.97 else
+               ": the rest is what a 2-rank run does beyond the lone run's work (the "
+               "exchanges of ghost data within each step, the ghost atoms' per-atom updates, "
+               "the waiting at each exchange)")
+            + "; the functions whose samples differ most between the ranks (rank 0 / rank 1): "
             + "; ".join(f"{x['symbol']} {x['rank0']} / {x['rank1']}" for x in d["differences"])
             + f". For 90 % efficiency the rest would have to reach "
             f"{0.9 / d['machine']:.2f}.")
@@ -520,6 +524,9 @@ def write_doc(args, lattice, scaling, l8, rows):
         l8_wall = growth * l8["estimated_wall"] if l8 else float("nan")
         l8_how = "estimate"
 
+    limits_path = ROOT / "docs" / "data" / "scaling-limits.json"
+    limits = json.loads(limits_path.read_text()) if limits_path.exists() else None
+
     def verdict(ok):
         return "met" if ok else "missed"
 
@@ -534,7 +541,9 @@ def write_doc(args, lattice, scaling, l8, rows):
         ("mechanics only cheaper than full physics",
          f"{mech[1]['rate'] / full[1]['rate']:.2f} x the full rate",
          verdict(mech[1]["rate"] > full[1]["rate"])),
-        ("2 ranks >= 90 % parallel efficiency (impact)", f"{s['efficiency']:.2f}",
+        ("2 ranks >= 90 % parallel efficiency (impact)", f"{s['efficiency']:.2f}"
+         + (f" ({limits['efficiency']:.2f} in the run of bench/scaling_limits.py)"
+            if limits else ""),
          verdict(s["efficiency"] >= 0.9)),
         ("level 8 to 40 ns in < 30 min", f"{l8_wall / 60:.0f} min ({l8_how})",
          verdict(l8_wall < 1800)),
