@@ -209,8 +209,9 @@ def main() -> None:
         "- **Resolution.** The ladder page shows the trends: the temperature at r* falls with "
         "every level (by less from level 6 to 7 than before) and the particle keeps "
         "flattening, so even the finest numbers here are not fully converged. Level 8 stops "
-        "before 40 ns at the molten tip of the rim jet, with or without the artificial stress "
-        "(above).",
+        "before 40 ns at the molten tip of the rim jet, with or without the artificial stress; "
+        "with the tensile cutoff it reaches 40 ns when resumed at 12.8 ns and stops at "
+        "31.9 ns at the interface under the rim when run from the start (above).",
         "- **Numerical heating.** The artificial viscosity (alpha = 1, beta = 2; the paper "
         "gives no values) turns %.0f %% of the impact energy into heat at level %d (%.0f %% at "
         "level 3), falling as h falls. It heats the whole lower half of the particle and is "
