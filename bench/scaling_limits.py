@@ -18,7 +18,8 @@ ranks, communication and waiting. With perf on the machine (and not --no-perf) o
 work, not the waiting in MPI) give the share of the work each rank does.
 
 Loop times are the sums of the deck's two runs (approach and impact); the best of the
-repeats is kept. Writes docs/data/scaling-limits.json, which bench/performance.py puts on
+repeats is kept. Writes docs/data/scaling-limits.json (level 5) or
+docs/data/scaling-limits-level<L>.json (other levels), which bench/performance.py puts on
 docs/performance.md.
 """
 
@@ -37,7 +38,13 @@ from axisph.runner import lmp_executable
 
 ROOT = Path(__file__).resolve().parents[1]
 IMPACT = ROOT / "examples" / "cold-spray-al-ti" / "in.impact"
-OUT = ROOT / "docs" / "data" / "scaling-limits.json"
+
+
+def output(level: int) -> Path:
+    name = "scaling-limits.json" if level == 5 else f"scaling-limits-level{level}.json"
+    return ROOT / "docs" / "data" / name
+
+
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 WORK_DSOS = ("axisphplugin", "liblammps", "libm.so")
 
@@ -149,9 +156,10 @@ def main() -> None:
     print(f"efficiency {result['efficiency']:.3f} = machine {result['machine']:.3f} x rest "
           f"{result['rest']:.3f}" + (f"; work balance of the ranks {result['work_balance']:.3f}"
                                      if shares else ""))
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(result, indent=1))
-    print(f"wrote {OUT}")
+    out = output(args.level)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1))
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
