@@ -320,6 +320,23 @@ def scaling_limits_lines(level: int) -> list:
         f"(machine) x {d['rest']:.2f} (unequal work of the ranks, communication, waiting). "
         f"The 2-rank runs of the repeats took {min(ranks2):.1f} to {max(ranks2):.1f} s; "
         f"the median runs give {median_efficiency(d):.2f}.")
+    earlier = path.with_name(path.stem + "-earlier.json")
+    if earlier.exists():
+        e = json.loads(earlier.read_text())
+        text += (
+            f" An earlier run of `{e['command']}` (kept as docs/data/{earlier.name}) gave "
+            f"{e['efficiency']:.2f} (1 rank alone {min(e['runs']['alone']):.1f} s, 2 ranks "
+            f"{min(e['runs']['ranks2']):.1f} to {max(e['runs']['ranks2']):.1f} s): on this "
+            "shared machine the efficiency of one run of the script is known to about 0.1.")
+    if "ranks2_time" in d:
+        timed = d["runs"]["ranks2_time"]
+        text += (
+            f" With the balance weighted by each rank's measured time (`-var weight time`, "
+            f"runs alternating with the others) 2 ranks took {min(timed):.1f} to "
+            f"{max(timed):.1f} s: efficiency {d['efficiency_time']:.2f}; against the 2-rank "
+            "run just before it in each repeat, "
+            + ", ".join(f"{a / b:.2f}" for a, b in zip(ranks2, timed))
+            + " times as fast.")
     if d.get("rank_work"):
         busy = [r["work_samples"] for r in d["rank_work"]]
         text += (
@@ -577,7 +594,9 @@ def write_doc(args, lattice, scaling, l8, rows):
             f"{level6['efficiency']:.2f} at level 6 (bench/scaling_limits.py, best of "
             f"{len(level6['runs']['alone'])}; the median runs {median_efficiency(level6):.2f}); "
             f"level 5: {s['efficiency']:.2f} in this run"
-            + (f", {limits['efficiency']:.2f} in bench/scaling_limits.py" if limits else ""),
+            + (f", {limits['efficiency']:.2f} in bench/scaling_limits.py" if limits else "")
+            + (f"; level 6 with `-var weight time`: {level6['efficiency_time']:.2f}"
+               if "efficiency_time" in level6 else ""),
             verdict(level6["efficiency"] >= 0.9)
             + (", by the best runs, not by the median" if level6["efficiency"] >= 0.9
                and median_efficiency(level6) < 0.9 else ""))

@@ -1,6 +1,6 @@
 """What keeps 2 ranks of the cold-spray impact below full parallel efficiency.
 
-    python bench/scaling_limits.py [--level 5] [--repeat 3] [--no-perf]
+    python bench/scaling_limits.py [--level 5] [--repeat 3] [--no-perf] [--weight]
 
 Runs the impact (in.impact, 2 ns after contact, as bench/performance.py does) at one level,
 the three kinds of run alternating, --repeat times:
@@ -9,7 +9,9 @@ the three kinds of run alternating, --repeat times:
 * two independent 1-rank runs at the same time: each core busy, no communication and no
   sharing of work, so that their slowdown against the lone run is the machine's own
   (shared memory bandwidth, caches, clock);
-* one run on 2 ranks.
+* one run on 2 ranks;
+* with --weight, one more run on 2 ranks with the deck's time-weighted balance (-var weight
+  time: each rank's atoms weighted by its measured pair and neighbour time).
 
 The parallel efficiency t1 / (2 t2) is then the product of the machine factor t1 / t1'
 (t1' the time of a run beside another) and the rest, t1' / (2 t2): the unequal work of the
@@ -49,11 +51,11 @@ LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps wi
 WORK_DSOS = ("axisphplugin", "liblammps", "libm.so")
 
 
-def command(level: int, nprocs: int, wrap: list | None = None) -> list:
+def command(level: int, nprocs: int, wrap: list | None = None, weight: str = "none") -> list:
     cmd = [shutil.which("mpirun") or "mpirun", "-np", str(nprocs)] if nprocs > 1 else []
     cmd += (wrap or []) + [lmp_executable(), "-nocite", "-log", "none", "-in", str(IMPACT)]
     for name, value in dict(level=level, tend=2e-9, tdump=2e-9, restart=0,
-                            dump="impact.dump").items():
+                            dump="impact.dump", weight=weight).items():
         cmd += ["-var", name, str(value)]
     return cmd
 
@@ -120,9 +122,13 @@ def main() -> None:
     parser.add_argument("--level", type=int, default=5)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--no-perf", action="store_true")
+    parser.add_argument("--weight", action="store_true",
+                        help="also 2-rank runs with the time-weighted balance")
     args = parser.parse_args()
 
     runs = dict(alone=[], beside=[], ranks2=[])
+    if args.weight:
+        runs["ranks2_time"] = []
     atoms = 0
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -132,9 +138,14 @@ def main() -> None:
             pair = [start(command(args.level, 1), work / f"beside{k}-{n}") for n in (0, 1)]
             runs["beside"].append([loop_time(p)[0] for p in pair])
             runs["ranks2"].append(loop_time(start(command(args.level, 2), work / f"two{k}"))[0])
+            if args.weight:
+                weighted = start(command(args.level, 2, weight="time"), work / f"time{k}")
+                runs["ranks2_time"].append(loop_time(weighted)[0])
             print(f"repeat {k + 1}: alone {runs['alone'][-1]:.2f} s, two at once "
                   f"{runs['beside'][-1][0]:.2f} / {runs['beside'][-1][1]:.2f} s, 2 ranks "
-                  f"{runs['ranks2'][-1]:.2f} s", flush=True)
+                  f"{runs['ranks2'][-1]:.2f} s"
+                  + (f", 2 ranks weighted by time {runs['ranks2_time'][-1]:.2f} s"
+                     if args.weight else ""), flush=True)
         shares = None
         if not args.no_perf and shutil.which("perf"):
             shares = rank_work(args.level, work / "perf")
@@ -144,15 +155,20 @@ def main() -> None:
     t2 = min(runs["ranks2"])
     result = dict(
         command=f"python bench/scaling_limits.py --level {args.level} --repeat {args.repeat}"
-                + (" --no-perf" if args.no_perf else ""),
+                + (" --no-perf" if args.no_perf else "") + (" --weight" if args.weight else ""),
         level=args.level, atoms=atoms, runs=runs, alone=t1, beside=t1b, ranks2=t2,
         efficiency=t1 / (2.0 * t2), machine=t1 / t1b, rest=t1b / (2.0 * t2), rank_work=shares)
+    if args.weight:
+        result["ranks2_time"] = min(runs["ranks2_time"])
+        result["efficiency_time"] = t1 / (2.0 * result["ranks2_time"])
     if shares:
         busy = [s["work_samples"] for s in shares]
         result["work_balance"] = (sum(busy) / len(busy)) / max(busy)
         result["differences"] = largest_differences(shares)
         for rank in shares:
             del rank["symbols"]
+    if args.weight:
+        print(f"efficiency with the time-weighted balance {result['efficiency_time']:.3f}")
     print(f"efficiency {result['efficiency']:.3f} = machine {result['machine']:.3f} x rest "
           f"{result['rest']:.3f}" + (f"; work balance of the ranks {result['work_balance']:.3f}"
                                      if shares else ""))
