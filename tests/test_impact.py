@@ -10,6 +10,7 @@ import pytest
 
 from axisph.dump import read_dump
 from axisph.impact import impedance_match, key_numbers, merge_resumed_dump, parse_log
+from axisph.runner import run_lammps
 from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
@@ -127,3 +128,9 @@ def test_artificial_stress_keeps_energy(tmp_path: Path) -> None:
     a = read_dump(tmp_path / "impact.dump")[-1]
     b = read_dump(plain / "impact.dump")[-1]
     assert np.max(np.abs(a["y"] - b["y"])) > 1e-3 * 0.4e-6
+
+
+def test_impact_deck_rejects_an_unknown_balance_weight(tmp_path: Path) -> None:
+    result = run_lammps(IMPACT, dict(level=1, weight="atoms"), cwd=tmp_path)
+    assert "ERROR: weight must be none or time, got atoms" in result.output
+    assert result.returncode != 0
