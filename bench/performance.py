@@ -513,6 +513,13 @@ def write_doc(args, lattice, scaling, l8, rows):
                     f"{whole['note']}",
                     "",
                 ]
+            for again in run.get("full_pmin_resumed", []):
+                lines += [
+                    f"Resumed from that run's restart file at step {again['first_step']} with "
+                    f"{again['change']} (`{again['command']}`, commit {again['commit']}): "
+                    f"{again['ended']}",
+                    "",
+                ]
         if measured8:
             lines += [
                 "The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
