@@ -626,6 +626,10 @@ def write_doc(args, lattice, scaling, l8, rows):
          f"{mech[1]['rate'] / full[1]['rate']:.2f} x the full rate",
          verdict(mech[1]["rate"] > full[1]["rate"])),
         efficiency_goal,
+        ("level 8 fits this machine's memory with room to spare",
+         f"{l8['bytes_per_particle']:.0f} bytes per particle, largest process "
+         f"{l8['peak_rss_mb']:.0f} MB resident of 24 GB" if l8 else "not measured",
+         verdict(bool(l8) and l8["peak_rss_mb"] < 0.25 * 24 * 1024)),
         ("level 8 to 40 ns in < 30 min", f"{l8_wall / 60:.0f} min ({l8_how})",
          verdict(l8_wall < 1800)),
         ("the whole ladder with conduction in < 60 min",
@@ -635,6 +639,25 @@ def write_doc(args, lattice, scaling, l8, rows):
     ]
     lines += ["## Performance goals", "", "| goal | measured | |", "|---|---|---|"]
     lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
+    layouts = ROOT / "docs" / "data" / "loop-layouts.json"
+    if layouts.exists():
+        d = json.loads(layouts.read_text())
+        # shares of a step of the level-5 impact on 1 rank (the profile quoted below)
+        share_sums, share_momentum = 0.32, 0.23
+        bound = 1.0 / (1.0 - share_sums * (1.0 - 1.0 / d["kernel_sums"]["nostore_vs_half"])
+                       - share_momentum * (1.0 - 1.0 / d["momentum"]["nostore_vs_half"]))
+        lines += [
+            "",
+            f"Why the throughput goal is out of reach of the present loops: were every scatter "
+            f"of the kernel-sum and momentum passes free (the bound of bench/loop_layouts.py, "
+            f"{d['kernel_sums']['nostore_vs_half']:.2f} and "
+            f"{d['momentum']['nostore_vs_half']:.2f} times as fast; the passes "
+            f"{share_sums * 100:.0f} % and {share_momentum * 100:.0f} % of a step), a step "
+            f"would run about {bound:.2f} times as fast: {s[1]['rate'] / 1e6 * bound:.2f} M "
+            "particle-steps/s/core against the 2.0 of the goal. The level-8 goals are missed "
+            "twice: no setting tried takes level 8 to 40 ns from the start (the runs above), "
+            "and at the measured cost per step the 40 ns would take the time in the table.",
+        ]
     lines += [
         "",
         "Contact costs a single body nothing by construction: the strain rates of pairs of "
