@@ -544,6 +544,8 @@ def write_doc(args, lattice, scaling, l8, rows):
     full8 = ROOT / "docs" / "data" / "level8-full-run.json"
     cut = json.loads(full8.read_text()).get("resumed_pmin", {}) if full8.exists() else {}
     whole = json.loads(full8.read_text()).get("full_pmin", {}) if full8.exists() else {}
+    whole_resumed = json.loads(full8.read_text()).get("full_pmin_resumed", []) \
+        if full8.exists() else []
     if measured8:
         l8_wall, l8_how = measured8["wall"], "measured, full run"
     elif whole.get("time_after_contact_ns", 0.0) >= 40.0:
@@ -559,6 +561,13 @@ def write_doc(args, lattice, scaling, l8, rows):
                   f"{whole['wall_s'] / 60:.0f} min; the remaining {rest:.0f} steps of "
                   f"{whole['time_step_s']:.3g} s at its mean cost per step "
                   f"({per_step:.3f} s) make the estimate")
+        reached = [r for r in whole_resumed if r["time_after_contact_ns"] >= 40.0]
+        if reached:
+            r = reached[0]
+            done = whole["wall_s"] * (whole["steps_to_contact"] + r["first_step"]) / (
+                whole["steps_to_contact"] + whole["stopped_step"]) + r["wall_s"]
+            l8_how += (f"; resumed from its step {r['first_step']} with {r['change']}, it "
+                       f"reaches 40 ns: {done / 60:.0f} min measured")
     elif cut.get("time_after_contact_ns", 0.0) >= 40.0:
         run = json.loads(full8.read_text())
         first = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
