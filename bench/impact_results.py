@@ -54,6 +54,8 @@ LEVEL8 = [
      / "impact-M2-level8-pmin.json"),
     ("level 8, pmin -2 GPa from the start", ROOT / "docs" / "data"
      / "impact-M2-level8-pmin-full.json"),
+    ("level 8, pmin -2 GPa from the start, half the time step from 25.5 ns", ROOT / "docs"
+     / "data" / "impact-M2-level8-pmin-kappa.json"),
 ]
 
 
@@ -114,6 +116,10 @@ def full_cutoff_sentence() -> str:
     if full:
         text += (f" Run from the start again with the split step (`{full['command']}`, commit "
                  f"{full['commit']}): {full['ended']}. {full['note']}")
+    for again in run.get("full_pmin_resumed", []):
+        text += (f" Resumed from that run's restart file at step {again['first_step']} with "
+                 f"{again['change']} (`{again['command']}`, commit {again['commit']}): "
+                 f"{again['ended']}")
     return text
 
 
