@@ -38,7 +38,7 @@ variable mc equal mass(all)*6400
 thermo_style custom step time v_pz v_mc
 thermo_modify format float %.12g
 thermo 100
-run 1050
+run 1100
 """
 
 
@@ -46,6 +46,7 @@ RING = "region ring block 4e-6 6e-6 -3e-6 5e-6 -0.5 0.5 units box\n"
 
 
 @pytest.mark.parametrize("pair", ["", "momentum shepard", "viscosity monaghan 1 2 0.01",
+                                  "viscosity cullen 1 2 0.01",
                                   "artstress 0.3 4"])
 @pytest.mark.parametrize("state", [RING + "set region ring d_temp 354",
                                    RING + "set region ring d_rho 2750"])
@@ -60,7 +61,7 @@ def test_isolated_body_keeps_its_axial_momentum(tmp_path: Path, pair: str, state
     assert np.max(np.abs(table["v_pz"])) < 1e-12 * table["v_mc"][0]
 
 
-HOT = SPHERE.replace("run 1050", """
+HOT = SPHERE.replace("run 1100", """
 compute pmax all reduce max f_sph[3]
 compute pmin all reduce min f_sph[3]
 compute vmax all reduce max vy
@@ -181,3 +182,34 @@ def test_energy_watchdog_stops_a_run_that_gains_energy(tmp_path: Path) -> None:
     result = run_text(deck, tmp_path)
     assert result.returncode != 0
     assert "energy drift" in result.error and "tolerance 1 %" in result.error
+
+
+TORN = SPHERE.replace("fix sph all axisph axisymmetric 0.5e-6",
+                      "fix sph all axisph axisymmetric 0.5e-6 torn {torn}").replace(
+    "thermo_style custom step time v_pz v_mc",
+    "compute vmax all reduce max vy\n"
+    "thermo_style custom step time f_sph[4] f_sph[6] f_sph[17] f_sph[18] c_vmax").replace(
+    "run 1100", "run 200")
+HOLE = ("region hole block 4e-6 5e-6 -0.5e-6 0.5e-6 -0.5 0.5 units box\n"
+        "set region hole d_rho 1200")
+
+
+@pytest.mark.parametrize("torn", ["stop", "erode"])
+def test_torn_particles_carry_no_stress(tmp_path: Path, torn: str) -> None:
+    # an elastic sphere at rest whose particles in a ring are stretched to 0.44 rho0: by
+    # default the run stops naming the tear; with torn erode those particles are torn,
+    # keep their density and pull on nothing, so the sphere stays at rest with its energy
+    deck = TORN.format(torn=torn, pair="",
+                       material=AL.split(" strength")[0] + " strength elastic",
+                       state=HOLE)
+    result = run_text(deck, tmp_path)
+    if torn == "stop":
+        assert result.returncode != 0
+        assert "torn apart" in result.output and "torn erode" in result.output
+        return
+    assert result.returncode == 0, result.output[-2000:]
+    table = thermo_tables(result.output)[-1]
+    assert np.all(table["f_sph[18]"][1:] == 4) and np.all(table["f_sph[17]"][1:] == 4)
+    assert np.all(table["f_sph[4]"] == 0.0) and np.all(table["c_vmax"] == 0.0)
+    assert np.all(table["f_sph[6]"] == table["f_sph[6]"][0])
+    assert "4 particles torn at the end of the run" in result.output

@@ -60,6 +60,7 @@ RESTART_VARIABLES = f"""
 variable dx index 0.5e-6
 variable kappa1 index 0.3
 variable alpha index 1.0
+variable visc index {{visc}}
 variable artstress index 0.0
 variable qmin index 0.0025
 variable temp index 293.15
@@ -68,7 +69,7 @@ variable strength index "johnson/cook {JOHNSON_COOK}"
 
 
 STATE = ("fix sph_STATE all property/atom d_rho d_temp d_szz d_srr d_szr d_epsp d_epsdotp"
-         " d_contact d_estore d_rhostart"
+         " d_contact d_estore d_rhostart d_valpha d_vdiv"
          " rmass ghost yes\n")
 DATA_SETUP = """
 units si
@@ -80,9 +81,9 @@ comm_style tiled
 """
 
 
-def split_sphere_deck():
+def split_sphere_deck(visc: str = "balsara"):
     """The sphere deck up to its output, and its style commands (to re-declare on resume)."""
-    deck = Path(SPHERE).read_text()
+    deck = Path(SPHERE).read_text().replace("index balsara", f"index {visc}")
     head = deck.split("compute     zmin")[0]
     styles = "\n".join(line for line in head.splitlines()
                        if line.startswith(("fix         sph", "pair_style", "pair_coeff")))
@@ -104,14 +105,18 @@ OUT = ("dump d all custom 20 {name} id x y vx vy d_temp d_epsp d_rho f_sph[4]\n"
        "dump_modify d format float %.15g\n")
 
 
-@pytest.mark.parametrize("ranks", [(1, 1), (2, 2), (2, 1)])
-def test_impact_restart_continues(tmp_path: Path, ranks) -> None:
+@pytest.mark.parametrize("ranks,visc", [((1, 1), "balsara"), ((2, 2), "balsara"),
+                                        ((2, 1), "balsara"), ((1, 1), "cullen"),
+                                        ((2, 1), "cullen")])
+def test_impact_restart_continues(tmp_path: Path, ranks, visc: str) -> None:
     """write_restart in the middle of the impact (contact starts near step 36) and read_restart
-    (also on another rank count) continue as the uninterrupted run."""
-    head, styles = split_sphere_deck()
+    (also on another rank count) continue as the uninterrupted run; the memory of the
+    cullen switch (its share and last divergence per atom) goes with the restart file."""
+    head, styles = split_sphere_deck(visc)
     straight = head + "run 80\n" + OUT.format(name="straight.dump") + "run 60\n"
     first = head + "run 80\nwrite_restart half.restart\n"
-    second = (RESTART_VARIABLES + "read_restart half.restart\nneighbor 0.1e-6 bin\n"
+    second = (RESTART_VARIABLES.format(visc=visc) + "read_restart half.restart\n"
+              "neighbor 0.1e-6 bin\n"
               "neigh_modify every 1 delay 0 check yes\n" + styles + "\n"
               + OUT.format(name="resumed.dump") + "run 60\n")
     for text, name, n in ((straight, "in.straight", ranks[0]), (first, "in.first", ranks[0]),
@@ -128,7 +133,7 @@ def test_impact_data_file_continues(tmp_path: Path) -> None:
     head, styles = split_sphere_deck()
     straight = head + "run 80\n" + OUT.format(name="straight.dump") + "run 60\n"
     first = head + "run 80\nwrite_data half.data\n"
-    second = (RESTART_VARIABLES + DATA_SETUP + STATE
+    second = (RESTART_VARIABLES.format(visc="balsara") + DATA_SETUP + STATE
               + "read_data half.data fix sph_STATE NULL sph_STATE\n"
               "neighbor 0.1e-6 bin\nneigh_modify every 1 delay 0 check yes\n"
               + styles + "\n" + OUT.format(name="resumed.dump") + "run 60\n")

@@ -38,6 +38,7 @@ const Entry TABLE[] = {
     {Slot::STRENGTH, "zerilli/armstrong", &creator<StrengthZerilliArmstrong>},
     {Slot::VISCOSITY, "balsara", &creator<ViscosityBalsara>},
     {Slot::VISCOSITY, "monaghan", &creator<ViscosityMonaghan>},
+    {Slot::VISCOSITY, "cullen", &creator<ViscosityCullenDehnen>},
     {Slot::CONTACT_FORCE, "penalty", &creator<ContactPenalty>},
     {Slot::CONTACT_FORCE, "stress", &creator<ContactStress>},
     {Slot::CONTACT_HEAT, "harmonic", &creator<ContactHeatHarmonic>},

@@ -11,6 +11,7 @@
 #include "axisph_sub_model.h"
 
 #include <cmath>
+#include <string>
 
 namespace LAMMPS_NS {
 namespace Axisph {
@@ -40,6 +41,18 @@ class Viscosity : public SubModel {
   // the switch f of a particle with velocity divergence div and curl |curl| (sound speed c,
   // smoothing length h): 1 for the paper's form
   virtual double factor(double div, double curl, double c, double h) const = 0;
+  // true if the switch has a memory: a per-particle value a and the divergence of the
+  // last step, which switch_after_step() advances
+  virtual bool has_memory() const { return false; }
+  // the switch after a step dt of a particle with memory (a, div_last), which it
+  // updates; dt = 0 (the setup of a run) records div only
+  virtual double switch_after_step(double div, double curl, double c, double h,
+                                   double /*dt*/, double & /*a*/, double & /*div_last*/) const
+  {
+    return factor(div, curl, c, h);
+  }
+  // set the option name (fmin, decay) to value; false if the model has no such option
+  virtual bool set_option(const std::string & /*name*/, double /*value*/) { return false; }
   // the speed its viscosity adds to the signal speed of the time step, for a particle of
   // switch f compressed at the rate -div
   double signal_speed(double f, double div, double h) const
@@ -81,13 +94,45 @@ class ViscosityBalsara : public Viscosity {
     const double f = fabs(div) / (fabs(div) + fabs(curl) + 1.0e-4 * c / h);
     return (f < fmin) ? fmin : f;
   }
-  void set_floor(double floor) { set_coeffs({floor}, 3); }
+  bool set_option(const std::string &name, double value) override;
 
  protected:
   void coeffs_to_local() override;
 
  private:
   double fmin = 0.35;
+};
+
+// Cullen and Dehnen's switch (Mon. Not. R. Astron. Soc. 408, 669, 2010): a particle's
+// share a of the viscosity rises at once to a_loc = xi H^2 A / (c^2 + H^2 A), with A =
+// max(-d(div v)/dt, 0) the rate at which its compression grows (from the divergence of the
+// last step), H = 2h the kernel support and xi Balsara's factor without floor as the
+// shear limiter; below a_loc it decays towards it over the time h / (decay c).  The
+// viscosity acts with max(a, fmin): fully in a shock as it forms, then hardly in a steady
+// compression, a resolved wave, shear or rotation
+class ViscosityCullenDehnen : public Viscosity {
+ public:
+  const char *keyword() const override { return "cullen"; }
+  std::vector<const char *> coeff_names() const override
+  {
+    return {"alpha", "beta", "eps", "fmin", "decay"};
+  }
+  int num_input_coeffs() const override { return 3; }
+  std::vector<double> default_coeffs() const override { return {1.0, 2.0, 0.01, 0.05, 0.05}; }
+  double factor(double div, double curl, double c, double h) const override
+  {
+    return fabs(div) / (fabs(div) + fabs(curl) + 1.0e-4 * c / h);
+  }
+  bool has_memory() const override { return true; }
+  double switch_after_step(double div, double curl, double c, double h, double dt, double &a,
+                           double &div_last) const override;
+  bool set_option(const std::string &name, double value) override;
+
+ protected:
+  void coeffs_to_local() override;
+
+ private:
+  double fmin = 0.05, decay = 0.05;
 };
 
 }    // namespace Axisph

@@ -55,9 +55,11 @@ static constexpr double FORCE_STEP = 0.25;
 
 // per-atom custom properties of the state, in the order of the idx_* members: density,
 // temperature, deviatoric stress, equivalent plastic strain and its rate, contact with
-// another body, cold work, the density the fix assigned (0 once a run has started)
-static const char *const STATE_NAMES[] = {"rho",  "temp",    "szz",     "srr",    "szr",
-                                          "epsp", "epsdotp", "contact", "estore", "rhostart"};
+// another body, cold work, the density the fix assigned (0 once a run has started), the
+// memory of the viscosity switch (its share and the velocity divergence of the last step)
+static const char *const STATE_NAMES[] = {"rho",     "temp",    "szz",      "srr",
+                                          "szr",     "epsp",    "epsdotp",  "contact",
+                                          "estore",  "rhostart", "valpha",  "vdiv"};
 static constexpr int NSTATE = sizeof(STATE_NAMES) / sizeof(STATE_NAMES[0]);
 // values per atom of the forward communication with mechanics (rho, T, S, v, contact,
 // viscosity switch)
@@ -70,15 +72,15 @@ static constexpr double RUNAWAY = 3.0;
 // the global restart record: a tag, the heat of the viscosity and of the sliding, the
 // geometry, the spacing, the two halves of the state checksum, whether a step was set
 static constexpr int NRESTART = 8;
-static constexpr double RESTART_TAG = -20261218.0;
-static constexpr double RESTART_TAG_NO_CHECKSUM = -20261217.0;
+static constexpr double RESTART_TAG = -20261219.0;
 
 // columns of the per-atom output array (f_ID[1] ... f_ID[10])
 enum { P_DTEMP, P_WTILDE, P_PRESS, P_SZZ, P_SRR, P_STT, P_SZR, P_VM, P_ENERGY, P_YIELD,
        NPERATOM };
 // elements of the global vector (f_ID[1] ... f_ID[12])
 enum { V_DT, V_TAU1, V_TAU2, V_KINETIC, V_INTERNAL, V_TOTAL, V_HEAT, V_CONDUCTION, V_VISCOUS,
-       V_SLIDING, V_STAGES, V_EMBED, V_CONTACT, V_WORK, V_DRIFT, V_TAUC, V_ERODED, NVECTOR };
+       V_SLIDING, V_STAGES, V_EMBED, V_CONTACT, V_WORK, V_DRIFT, V_TAUC, V_ERODED, V_TORN,
+       NVECTOR };
 
 /* ---------------------------------------------------------------------- */
 
@@ -108,6 +110,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   embed_max = DEFAULT_EMBED_MAX;
   rho_lo = DEFAULT_RHO_LO;
   rho_hi = DEFAULT_RHO_HI;
+  tear_erode = false;
   energy_tol = DEFAULT_ENERGY_TOL;
   motionbit = groupbit;
   int iarg = 5;
@@ -144,7 +147,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   rate_max = 0.0;
   embedded = 0.0;
   heat_viscous = heat_sliding = 0.0;
-  tau_contact = eroded = 0.0;
+  tau_contact = eroded = torn = 0.0;
   resumed = has_step = false;
   checksum_due = false;
   checksum_file = 0;
@@ -153,7 +156,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   energies_step = -1;
   dt_set = speed_start = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
-  idx_contact = idx_estore = idx_rhostart = -1;
+  idx_contact = idx_estore = idx_rhostart = idx_valpha = idx_vdiv = -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -223,6 +226,12 @@ void FixAxisph::parse_keyword(int narg, char **arg, int &iarg)
     if (!(rho_lo > 0.0 && rho_lo < 1.0 && rho_hi > 1.0))
       error->all(FLERR, "Fix axisph: rhoratio needs 0 < lo < 1 < hi, got {} {}", rho_lo, rho_hi);
     iarg += 3;
+  } else if (key == "torn") {
+    const std::string name = word(1);
+    if (name != "erode" && name != "stop")
+      error->all(FLERR, "Fix axisph: torn must be erode or stop, got {}", name);
+    tear_erode = (name == "erode");
+    iarg += 2;
   } else {
     error->all(FLERR, "Unknown fix axisph keyword: {}", key);
   }
@@ -269,9 +278,9 @@ void FixAxisph::write_restart(FILE *fp)
 void FixAxisph::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
-  if (list[0] != RESTART_TAG && list[0] != RESTART_TAG_NO_CHECKSUM)
+  if (list[0] != RESTART_TAG)
     error->all(FLERR, "Fix axisph: the restart file was written by an older version of "
-               "fix axisph, without its geometry and spacing");
+               "fix axisph, whose per-atom state has other values; start the run again");
   const int file_axisym = static_cast<int>(list[3]);
   if (file_axisym != axisym || fabs(list[4] - dx) > 1e-9 * dx)
     error->all(FLERR, "Fix axisph: the restart file was written with geometry {} and spacing "
@@ -281,16 +290,10 @@ void FixAxisph::restart(char *buf)
   heat_viscous = list[1];
   heat_sliding = list[2];
   resumed = true;
-  has_step = true;
-  if (list[0] == RESTART_TAG) {
-    has_step = list[7] != 0.0;
-    checksum_file = (static_cast<uint64_t>(list[5]) << 32) | static_cast<uint64_t>(list[6]);
-    checksum_due = true;
-    if (idx_rho >= 0) check_restart_state();
-  } else if (comm->me == 0) {
-    error->warning(FLERR, "Fix axisph: the restart file has no checksum of the per-atom "
-                   "state (written by an earlier version): it is not checked");
-  }
+  has_step = list[7] != 0.0;
+  checksum_file = (static_cast<uint64_t>(list[5]) << 32) | static_cast<uint64_t>(list[6]);
+  checksum_due = true;
+  if (idx_rho >= 0) check_restart_state();
   if (comm->me == 0)
     utils::logmesg(lmp, "Fix axisph: heat of viscosity and sliding restored from the restart "
                         "file\n");
@@ -319,8 +322,9 @@ static uint64_t bits(double value)
 
 uint64_t FixAxisph::state_checksum() const
 {
-  const int index[] = {idx_rho,  idx_temp,    idx_szz,     idx_srr,    idx_szr,
-                       idx_epsp, idx_epsdotp, idx_contact, idx_estore, idx_rhostart};
+  const int index[] = {idx_rho,     idx_temp,     idx_szz,    idx_srr,
+                       idx_szr,     idx_epsp,     idx_epsdotp, idx_contact,
+                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv};
   uint64_t mine = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     uint64_t h = mix(static_cast<uint64_t>(atom->tag[i]));
@@ -414,8 +418,9 @@ void FixAxisph::post_constructor()
 
 void FixAxisph::find_state()
 {
-  int *idx[] = {&idx_rho,  &idx_temp,    &idx_szz,     &idx_srr,    &idx_szr,
-                &idx_epsp, &idx_epsdotp, &idx_contact, &idx_estore, &idx_rhostart};
+  int *idx[] = {&idx_rho,     &idx_temp,   &idx_szz,      &idx_srr,
+                &idx_szr,     &idx_epsp,   &idx_epsdotp,  &idx_contact,
+                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv};
   int flag, cols;
   for (int m = 0; m < NSTATE; m++) {
     *idx[m] = atom->find_custom(STATE_NAMES[m], flag, cols);
@@ -721,7 +726,8 @@ void FixAxisph::check_state()
       error->one(FLERR, "Fix axisph: atom {} has mass {} (must be > 0)", tag[i], rmass[i]);
     const Material &m = (*mat)[type[i]];
     const double ratio = m.matrix_density(rho[i], temp[i]) / m.rho0;
-    if (!std::isfinite(rho[i]) || (mech && (ratio < rho_lo || ratio > rho_hi)) || rho[i] <= 0.0)
+    const bool low = ratio < rho_lo && !(tear_erode && rho[i] > 0.0);
+    if (!std::isfinite(rho[i]) || (mech && (low || ratio > rho_hi)) || rho[i] <= 0.0)
       error->one(FLERR,
                  "Fix axisph: atom {} has density {} = {:.4g} rho0 at step {} (t = {:.6g}), outside "
                  "rhoratio [{}, {}]: {}",
@@ -729,7 +735,8 @@ void FixAxisph::check_state()
                  ratio < rho_lo ? (m.has_cutoff() ? "its matrix is stretched that far (lower kappa1)"
                                                  : "the material is torn apart (spall or a "
                                                    "stretched jet): without a tensile cutoff "
-                                                   "(pmin of pair_coeff) it carries any tension")
+                                                   "(pmin of pair_coeff) it carries any tension; "
+                                                   "torn erode lets it go on without stress")
                                 : "it is compressed beyond the range (check the equation of "
                                   "state or lower kappa1)");
     if (!mech) continue;
@@ -848,18 +855,19 @@ void FixAxisph::advance_state()
     conduction->step(scheme, dt, tau2, temp, groupbit, wtilde, rho, halo);
   }
 
-  double nerode = 0.0;
+  double nerode = 0.0, ntorn = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
     if (mech && terms[i][T_ERODED] > 0.0) {
-      // an eroded particle (too few neighbours of its body to measure its strain) keeps
-      // its density; its deviatoric stress is released into heat
+      // an eroded particle (too few neighbours of its body to measure its strain, or torn)
+      // keeps its density; its deviatoric stress is released into heat
       const Axisph::Deviator s{szz[i], srr[i], szr[i]};
       temp[i] = m.heated(rho[i], temp[i], m.elastic_energy(s, rho[i]) / m.cv);
       szz[i] = srr[i] = szr[i] = 0.0;
       epsdotp[i] = 0.0;
       nerode += 1.0;
+      if (terms[i][T_ERODED] > 1.0) ntorn += 1.0;
     } else if (mech) {
       Axisph::ParticleState p{rho[i],  temp[i],    {szz[i], srr[i], szr[i]},
                               epsp[i], epsdotp[i], estore[i]};
@@ -877,6 +885,7 @@ void FixAxisph::advance_state()
     if (conduction) temp[i] = m.heated(rho[i], temp[i], conduction->increment()[i]);
   }
   MPI_Allreduce(&nerode, &eroded, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&ntorn, &torn, 1, MPI_DOUBLE, MPI_SUM, world);
   if (mech) comm->forward_comm(this);
 }
 
@@ -1189,7 +1198,7 @@ void FixAxisph::update_timestep()
 int FixAxisph::modify_param(int narg, char **arg)
 {
   static const char *const keywords[] = {"kappa1", "kappa2", "dtmax", "temp", "motion",
-                                         "embed", "heat", "energy", "rhoratio"};
+                                         "embed", "heat", "energy", "rhoratio", "torn"};
   for (const char *key : keywords)
     if (strcmp(arg[0], key) == 0) {
       int iarg = 0;
@@ -1271,6 +1280,9 @@ void FixAxisph::post_run()
                  "{:.6g} ({:.4g} % of the reference energy {:.6g})\n",
                  drift + work_other, work_other, drift,
                  reference > 0.0 ? 100.0 * drift / reference : 0.0, reference);
+  if (torn > 0.0)
+    utils::logmesg(lmp, "Fix axisph: {} particles torn at the end of the run (density below {} "
+                   "rho0): they carry no stress\n", static_cast<bigint>(torn), rho_lo);
 }
 
 /* ----------------------------------------------------------------------
@@ -1283,6 +1295,7 @@ void FixAxisph::post_run()
    contacts, 14 work of the forces of other fixes in this run, 15 energy drift
    of this run over its reference energy (see check_energy), 16 time step
    limit of the contact stiffness (0 without contact), 17 number of eroded particles
+   (torn ones included), 18 number of torn particles
 ------------------------------------------------------------------------- */
 
 double FixAxisph::compute_vector(int n)
@@ -1316,6 +1329,8 @@ double FixAxisph::compute_vector(int n)
       return tau_contact;
     case V_ERODED:
       return eroded;
+    case V_TORN:
+      return torn;
     default:
       break;
   }

@@ -71,7 +71,7 @@ class FixAxisph : public Fix {
   // the rates of a step, written by pair axisph for owned atoms (rows of atom->nmax):
   // strain rates and spin (eq. 9); the heating by the viscosity and by the contact, the
   // stored energy and the squared frequency of the contacts of an atom, the signal speed
-  // of its viscosity, 1 if it is eroded; the force pair axisph puts
+  // of its viscosity, 1 if it is eroded (2: torn); the force pair axisph puts
   // on it; Shepard sums W~ over all bodies (also ghosts) and W over the own one; the
   // viscosity switch (also ghosts)
   enum { E_ZZ, E_RR, E_TT, E_ZR, E_SPIN, NSTRAIN };
@@ -82,6 +82,10 @@ class FixAxisph : public Fix {
   double *shepard_sum() const { return wtilde; }
   double *body_shepard_sum() const { return wbody; }
   double *viscosity_switch() const { return fswitch; }
+  // memory of a viscosity switch that has one (owned atoms): its share and the velocity
+  // divergence of the last step
+  double *viscosity_share() const { return custom(idx_valpha); }
+  double *divergence_last() const { return custom(idx_vdiv); }
 
   // the materials (index: atom type), the conduction operator (nullptr without
   // conduction) and the smoothing length of pair axisph, set by its init_style
@@ -90,6 +94,8 @@ class FixAxisph : public Fix {
   const std::vector<Axisph::Material> *materials() const { return mat; }
   double smoothing_length() const { return h; }
   double acoustic_factor() const { return kappa1; }
+  // the density ratio below which a particle is torn and carries no stress (0: never)
+  double tear_ratio() const { return tear_erode ? rho_lo : 0.0; }
   bool mechanical() const { return mech; }
   // density, stress and temperature of the owned atoms from the rates of the step, and
   // their ghost copies (called by pair axisph between the rates and the forces)
@@ -102,13 +108,14 @@ class FixAxisph : public Fix {
   double dx;         // lattice spacing, sets the particle area and h
   double kappa1, kappa2, dtmax;
   double rho_lo, rho_hi;    // allowed range of rho / rho0
+  bool tear_erode;          // below rho_lo a particle is torn and carries no stress
   int motionbit;            // atoms whose positions and velocities the fix integrates
   double temp_init;         // temperature given to atoms without one
   enum { EXPLICIT, SUBCYCLE, RKL2 };
   int heat_scheme;          // conduction integration: keyword heat
   double embed_max;    // largest allowed share of an atom's kernel sum from other bodies
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp, idx_contact,
-      idx_estore, idx_rhostart;
+      idx_estore, idx_rhostart, idx_valpha, idx_vdiv;
 
   // attached by pair axisph
   const std::vector<Axisph::Material> *mat;
@@ -127,6 +134,7 @@ class FixAxisph : public Fix {
   double heat_viscous, heat_sliding;    // heat from the viscosity and the contact sliding
   double embedded;                      // largest share of other bodies, last step
   double eroded;                        // number of eroded particles, last step
+  double torn;                          // of them torn (below rho_lo)
   double tau_contact;                   // time step limit of the contact stiffness
   bool resumed;                         // read from a restart file, no run since
   bool has_step;                        // the fix has set the time step (or its file had)

@@ -50,6 +50,7 @@ using namespace LAMMPS_NS;
 using namespace Axisph;
 
 static constexpr double DEFAULT_HFAC = 2.0;
+static constexpr char DEFAULT_VISCOSITY[] = "balsara";
 static constexpr double DEFAULT_ART_N = 4.0;
 // smallest eigenvalue ratio of the moment matrix the gradient correction keeps
 static constexpr double DEFAULT_QMIN = 0.2;
@@ -99,7 +100,7 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   comm_reverse = std::max(static_cast<int>(NSUM), static_cast<int>(NACC));
   hfac = DEFAULT_HFAC;
   momentum_form = CONSERVATIVE;
-  viscosity = create<Viscosity>(Slot::VISCOSITY, "balsara");
+  viscosity = create<Viscosity>(Slot::VISCOSITY, DEFAULT_VISCOSITY);
   viscosity->set_coeffs({});
   art_eps = 0.0;
   art_n = DEFAULT_ART_N;
@@ -242,8 +243,8 @@ void PairAxisph::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   viscosity [model] alpha beta eps [fmin value], from arg[iarg]; returns the
-   index after it
+   viscosity [model] alpha beta eps [fmin value] [decay value], from
+   arg[iarg]; returns the index after it
 ------------------------------------------------------------------------- */
 
 int PairAxisph::parse_viscosity(int narg, char **arg, int iarg)
@@ -255,7 +256,7 @@ int PairAxisph::parse_viscosity(int narg, char **arg, int iarg)
   std::string model = (iarg + 1 < narg) ? arg[iarg + 1] : "";
   int first = 2;
   if (utils::is_double(model)) {
-    model = "balsara";
+    model = DEFAULT_VISCOSITY;
     first = 1;
   }
   auto visc = create<Viscosity>(Slot::VISCOSITY, model);
@@ -266,15 +267,20 @@ int PairAxisph::parse_viscosity(int narg, char **arg, int iarg)
   iarg += first + 3;
   try {
     visc->set_coeffs({a, b, e});
-    if (iarg < narg && strcmp(arg[iarg], "fmin") == 0) {
-      auto *balsara = dynamic_cast<ViscosityBalsara *>(visc.get());
-      if (!balsara) error->all(FLERR, "Pair style axisph: fmin needs viscosity balsara");
-      balsara->set_floor(value(1));
-      iarg += 2;
-    }
   } catch (CoeffError &err) {
     error->all(FLERR, "Pair style axisph: viscosity needs alpha, beta >= 0 and eps > 0, "
                "got {} {} {} ({})", a, b, e, err.what());
+  }
+  while (iarg < narg && (strcmp(arg[iarg], "fmin") == 0 || strcmp(arg[iarg], "decay") == 0)) {
+    const double option = value(1);
+    try {
+      if (!visc->set_option(arg[iarg], option))
+        error->all(FLERR, "Pair style axisph: viscosity {} has no option {}", model, arg[iarg]);
+    } catch (CoeffError &err) {
+      error->all(FLERR, "Pair style axisph: viscosity {} {}: {}", arg[iarg], arg[iarg + 1],
+                 err.what());
+    }
+    iarg += 2;
   }
   viscosity = std::move(visc);
   return iarg;
@@ -1203,11 +1209,13 @@ void PairAxisph::update_pairdata()
   const bool weighted = axisym;
 
   const double *rmass = atom->rmass;
+  const double tear = fix->tear_ratio();
   for (int i = 0; i < nall; i++) {
     const Material &m = mat[type[i]];
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
-    // an eroded particle carries no stress
-    const double keep = (shep[i][SH_WBODY] < erode) ? 0.0 : 1.0;
+    // an eroded or torn particle carries no stress
+    const bool torn = m.matrix_density(rho[i], temp[i]) < tear * m.rho0;
+    const double keep = (shep[i][SH_WBODY] < erode || torn) ? 0.0 : 1.0;
     press[i] = keep * m.pressure(rho[i], temp[i]);
     double *row = pairdata[i];
     const double rw = keep * (weighted ? x[i][0] : 1.0);
@@ -1295,6 +1303,14 @@ void PairAxisph::strain_rates()
   double *switches = fix->viscosity_switch();
   double **terms = fix->step_terms();
   const double *wbody = fix->body_shepard_sum();
+  // a switch with memory advances once per step; the setup of a run records the divergence
+  const bool memory = viscosity->has_memory();
+  const double dt = update->setupflag ? 0.0 : update->dt;
+  double *share = fix->viscosity_share();
+  double *div_last = fix->divergence_last();
+  const double *rho = fix->density();
+  const double *temp = fix->temperature();
+  const double tear = fix->tear_ratio();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double *sum = msum[i];
@@ -1306,9 +1322,15 @@ void PairAxisph::strain_rates()
     e[FixAxisph::E_ZR] = 0.5 * (sum[SUM_DUDR] + sum[SUM_DVDZ]) * winv;
     e[FixAxisph::E_SPIN] = 0.5 * (sum[SUM_DUDR] - sum[SUM_DVDZ]) * winv;
     const double div = e[FixAxisph::E_ZZ] + e[FixAxisph::E_RR] + e[FixAxisph::E_TT];
-    switches[i] = viscosity->factor(div, 2.0 * e[FixAxisph::E_SPIN], pairdata[i][PD_C], kernel.h);
+    const double curl = 2.0 * e[FixAxisph::E_SPIN], c = pairdata[i][PD_C];
+    switches[i] = memory ? viscosity->switch_after_step(div, curl, c, kernel.h, dt, share[i],
+                                                        div_last[i])
+                         : viscosity->factor(div, curl, c, kernel.h);
     terms[i][FixAxisph::T_SIGNAL] = viscosity->signal_speed(switches[i], div, kernel.h);
-    terms[i][FixAxisph::T_ERODED] = (wbody[i] < erode) ? 1.0 : 0.0;
+    // 1: eroded (too few neighbours of its body), 2: torn (density below the fix's limit)
+    const Material &m = mat[atom->type[i]];
+    const bool torn = m.matrix_density(rho[i], temp[i]) < tear * m.rho0;
+    terms[i][FixAxisph::T_ERODED] = torn ? 2.0 : (wbody[i] < erode) ? 1.0 : 0.0;
   }
   // the momentum pass of the setup reads the switches of the ghosts; in a step they come
   // with the new state

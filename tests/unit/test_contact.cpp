@@ -110,7 +110,7 @@ TEST(balsara_switch)
   CHECK(v.factor(-1e8, 0.0, c, h) > 0.99);
   CHECK(v.factor(-1e6, 1e9, c, h) == 0.35);
   CHECK_NEAR(v.factor(-1e9, 1e9, c, h), 0.5, 1e-3);
-  v.set_floor(0.0);
+  CHECK(v.set_option("fmin", 0.0) && !v.set_option("decay", 0.1));
   CHECK(v.factor(0.0, 1e8, c, h) == 0.0);
   ViscosityMonaghan paper;
   paper.set_coeffs({1.0, 2.0, 0.01});
@@ -122,4 +122,41 @@ TEST(balsara_switch)
   const double pi = pair(1e-6, 0.0, 10.0, 0.0, c, 2700.0, 1.0);
   CHECK(pi < 0.0);
   CHECK_NEAR(pair(1e-6, 0.0, 10.0, 0.0, c, 2700.0, 0.5), 0.5 * pi, 1e-14);
+}
+
+// Cullen and Dehnen's switch: on where the compression grows, off again in a steady
+// compression (decay over h / (decay c)), never on in a shear that grows
+TEST(cullen_dehnen_switch)
+{
+  ViscosityCullenDehnen v;
+  v.set_coeffs({1.0, 2.0, 0.01});
+  const double c = 6000.0, h = 1e-6, dt = 1e-11;
+  double a = 0.0, last = 0.0;
+  // the setup (dt = 0) records the divergence and leaves the share at its floor
+  CHECK(v.switch_after_step(-1e8, 0.0, c, h, 0.0, a, last) == 0.05);
+  CHECK(a == 0.0 && last == -1e8);
+  // a steady compression does not switch it on
+  CHECK(v.switch_after_step(-1e8, 0.0, c, h, dt, a, last) == 0.05);
+  // a compression that grows by 1e8 / s in one step: A = 1e19 / s^2, (2h)^2 A = 4e7 m^2/s^2
+  last = 0.0;
+  const double xi = 1e8 / (1e8 + 1e-4 * c / h);
+  const double on = v.switch_after_step(-1e8, 0.0, c, h, dt, a, last);
+  CHECK_NEAR(on, xi * 4e7 / (c * c + 4e7), 1e-12);
+  // then steady: decays as exp(-n dt decay c / h) towards 0
+  double now = on;
+  for (int n = 0; n < 100; n++) now = v.switch_after_step(-1e8, 0.0, c, h, dt, a, last);
+  CHECK_NEAR(now, on * exp(-100 * dt * 0.05 * c / h), 1e-12);
+  // a growing shear without compression: xi = 0
+  double b = 0.0, lastb = 0.0;
+  CHECK(v.switch_after_step(0.0, 1e9, c, h, dt, b, lastb) == 0.05 && b == 0.0);
+  // options
+  CHECK(v.set_option("fmin", 0.0) && v.set_option("decay", 0.2) && !v.set_option("x", 1.0));
+  CHECK(v.switch_after_step(0.0, 1e9, c, h, dt, b, lastb) == 0.0);
+  bool thrown = false;
+  try {
+    v.set_option("decay", 0.0);
+  } catch (CoeffError &) {
+    thrown = true;
+  }
+  CHECK(thrown);
 }
