@@ -2,11 +2,12 @@
 
 Runs the M2 impact (examples/cold-spray-al-ti/in.impact) at the given levels with each
 switch, and the elastic plate impact at 10 m/s (examples/elastic-impact/in.plate_impact,
-axisymmetric, 0.25 um), and writes docs/viscosity-switch.md with the viscous heat, the
-energy change, how far each run got and why it stopped, the key numbers, the plateau of
-the elastic wave against rho c_L v, and the wall time of each run.
+axisymmetric, 0.25 um), and writes docs/viscosity-switch.md: the viscous heat (its total,
+its share in the 1 % of the Al particles that hold most, the largest rise it gives one
+particle), the energy change, how far each run got and why it stopped, the key numbers,
+the plateau of the elastic wave against rho c_L v, and the wall time of each run.
 
-    python bench/viscosity_switch.py [--levels 1 2 3] [--jobs 2]
+    python bench/viscosity_switch.py [--levels 1 2 3] [--jobs 2] [--from-json]
 """
 
 from __future__ import annotations
@@ -53,6 +54,14 @@ def impact(level: int, switch: str) -> dict:
                          for line in result.output.splitlines() if "ERROR" in line), "")}
     frames = read_dump(out / "impact.dump")
     numbers = key_numbers(frames, log).values
+    # where the viscous heat is: the share of it in the 1 % of the Al particles that hold
+    # most, and the largest temperature rise it gives one particle (q / C_V), last frame
+    last = frames[-1]
+    al = last["type"] == 1
+    heat = (last["x"] * last["d_rho"] * last["d_qvisc"])[al]
+    top = np.sort(heat)[::-1][:max(1, al.sum() // 100)]
+    row["visc_top1pct_share"] = float(top.sum() / heat.sum())
+    row["visc_dT_max_K"] = float(last["d_qvisc"][al].max() / load("Al-paper").cv)
     row.update({k: numbers[k] for k in SHOWN if k in numbers})
     return row
 
@@ -91,18 +100,28 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2, help="single-rank runs at a time")
     parser.add_argument("--json", type=Path, default=DATA / "viscosity-switch.json")
     parser.add_argument("--doc", type=Path, default=DOCS / "viscosity-switch.md")
+    parser.add_argument("--from-json", action="store_true",
+                        help="do not run: write the page from the data of --json")
     args = parser.parse_args()
-    with ThreadPoolExecutor(args.jobs) as pool:
-        impacts = list(pool.map(lambda job: impact(*job),
-                                [(lv, sw) for lv in args.levels for sw in SWITCHES]))
-        plates = list(pool.map(plate, SWITCHES))
-    args.json.write_text(json.dumps({"impacts": impacts, "plates": plates}, indent=1))
+    if args.from_json:
+        data = json.loads(args.json.read_text())
+        impacts, plates = data["impacts"], data["plates"]
+        args.levels = sorted({r["level"] for r in impacts})
+    else:
+        with ThreadPoolExecutor(args.jobs) as pool:
+            impacts = list(pool.map(lambda job: impact(*job),
+                                    [(lv, sw) for lv in args.levels for sw in SWITCHES]))
+            plates = list(pool.map(plate, SWITCHES))
+        args.json.write_text(json.dumps({"impacts": impacts, "plates": plates}, indent=1))
+
     lines = ["# Viscosity switch: Balsara against Cullen and Dehnen", "",
-             "| level | switch | viscous heat / KE0 | energy change / KE0 | reached (ns) | "
+             "| level | switch | viscous heat / KE0 | in 1 % of Al | largest dT (K) | "
+             "energy change / KE0 | reached (ns) | "
              + " | ".join(SHOWN) + " | wall (s) | stop |",
-             "|" + "---|" * (len(SHOWN) + 7)]
+             "|" + "---|" * (len(SHOWN) + 9)]
     for r in impacts:
         lines.append(f"| {r['level']} | {r['switch']} | {100 * r['viscous_of_KE0']:.1f} % | "
+                     f"{100 * r['visc_top1pct_share']:.0f} % | {r['visc_dT_max_K']:.0f} | "
                      f"{100 * r['energy_change_of_KE0']:+.2f} % | {r['reached_ns']:.1f} | "
                      + " | ".join(f"{r[k]:.4g}" if k in r else "-" for k in SHOWN)
                      + f" | {r['wall_s']:.0f} | {r['stop'] or '-'} |")

@@ -213,3 +213,18 @@ def test_torn_particles_carry_no_stress(tmp_path: Path, torn: str) -> None:
     assert np.all(table["f_sph[4]"] == 0.0) and np.all(table["c_vmax"] == 0.0)
     assert np.all(table["f_sph[6]"] == table["f_sph[6]"][0])
     assert "4 particles torn at the end of the run" in result.output
+
+
+def test_viscous_heat_per_atom_sums_to_the_total(tmp_path: Path) -> None:
+    # the compressed ring sends waves through the free sphere: the per-atom tally of the
+    # viscosity's heat (d_qvisc, per mass) summed over 2 pi r m is vector element 9
+    deck = SPHERE.format(pair="", material=AL, state=RING + "set region ring d_rho 2750").replace(
+        "thermo_style custom step time v_pz v_mc",
+        "variable q atom mass*d_qvisc\ncompute q all reduce sum v_q\n"
+        "variable qsum equal 2*PI*c_q\n"
+        "thermo_style custom step time f_sph[9] v_qsum").replace("run 1100", "run 300")
+    result = run_text(deck, tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    table = thermo_tables(result.output)[-1]
+    assert table["f_sph[9]"][-1] > 0.0
+    assert np.allclose(table["v_qsum"], table["f_sph[9]"], rtol=1e-10, atol=0.0)

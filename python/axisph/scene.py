@@ -37,7 +37,7 @@ PARTICLE, TARGET = 1, 2
 # dump columns under the names the scene's dumps give them (dump_modify colname)
 FIX_COLUMNS = {3: "pressure", 4: "sig_zz", 5: "sig_rr", 6: "sig_tt", 7: "sig_zr",
                8: "von_mises", 9: "energy", 10: "yield"}
-STATE_COLUMNS = ("d_rho", "d_temp", "d_epsp", "d_epsdotp")
+STATE_COLUMNS = ("d_rho", "d_temp", "d_epsp", "d_epsdotp", "d_qvisc")
 
 
 def material_name(name: str) -> str:
@@ -230,7 +230,7 @@ run         100000000
 unfix       stop
 reset_timestep 0 time 0.0
 print       "axisph scene: contact, kinetic $(f_sph[4])"
-dump        d all custom 1 scene.dump id type x y vx vy d_rho d_temp d_epsp d_epsdotp &
+dump        d all custom 1 scene.dump id type x y vx vy d_rho d_temp d_epsp d_epsdotp d_qvisc &
             f_sph[3] f_sph[4] f_sph[5] f_sph[6] f_sph[7] f_sph[8]
 dump_modify d time yes every/time ${{tdump}} first yes format float %.10g &
             colname f_sph[3] pressure colname f_sph[4] sig_zz colname f_sph[5] sig_rr &

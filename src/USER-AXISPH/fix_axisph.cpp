@@ -56,10 +56,12 @@ static constexpr double FORCE_STEP = 0.25;
 // per-atom custom properties of the state, in the order of the idx_* members: density,
 // temperature, deviatoric stress, equivalent plastic strain and its rate, contact with
 // another body, cold work, the density the fix assigned (0 once a run has started), the
-// memory of the viscosity switch (its share and the velocity divergence of the last step)
+// memory of the viscosity switch (its share and the velocity divergence of the last step),
+// the heat per unit mass the artificial viscosity has put in
 static const char *const STATE_NAMES[] = {"rho",     "temp",    "szz",      "srr",
                                           "szr",     "epsp",    "epsdotp",  "contact",
-                                          "estore",  "rhostart", "valpha",  "vdiv"};
+                                          "estore",  "rhostart", "valpha",  "vdiv",
+                                          "qvisc"};
 static constexpr int NSTATE = sizeof(STATE_NAMES) / sizeof(STATE_NAMES[0]);
 // values per atom of the forward communication with mechanics (rho, T, S, v, contact,
 // viscosity switch)
@@ -156,7 +158,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   energies_step = -1;
   dt_set = speed_start = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
-  idx_contact = idx_estore = idx_rhostart = idx_valpha = idx_vdiv = -1;
+  idx_contact = idx_estore = idx_rhostart = idx_valpha = idx_vdiv = idx_qvisc = -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -324,7 +326,7 @@ uint64_t FixAxisph::state_checksum() const
 {
   const int index[] = {idx_rho,     idx_temp,     idx_szz,    idx_srr,
                        idx_szr,     idx_epsp,     idx_epsdotp, idx_contact,
-                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv};
+                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv, idx_qvisc};
   uint64_t mine = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     uint64_t h = mix(static_cast<uint64_t>(atom->tag[i]));
@@ -420,7 +422,7 @@ void FixAxisph::find_state()
 {
   int *idx[] = {&idx_rho,     &idx_temp,   &idx_szz,      &idx_srr,
                 &idx_szr,     &idx_epsp,   &idx_epsdotp,  &idx_contact,
-                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv};
+                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv, &idx_qvisc};
   int flag, cols;
   for (int m = 0; m < NSTATE; m++) {
     *idx[m] = atom->find_custom(STATE_NAMES[m], flag, cols);
@@ -902,7 +904,7 @@ void FixAxisph::final_integrate()
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
-  double *rho = density(), *temp = temperature();
+  double *rho = density(), *temp = temperature(), *qvisc = custom(idx_qvisc);
   const int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -914,6 +916,7 @@ void FixAxisph::final_integrate()
     const double *term = terms[i];
     temp[i] = m.heated(rho[i], temp[i], dt * (term[T_VISCOUS] + term[T_SLIDING]) / m.cv);
     local[0] += dt * rmass[i] * term[T_VISCOUS];
+    qvisc[i] += dt * term[T_VISCOUS];
     local[1] += dt * rmass[i] * term[T_SLIDING];
     if (!(mask[i] & motionbit)) {
       // an atom another fix moves works on the others through the forces of this pair style

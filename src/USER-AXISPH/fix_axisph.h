@@ -115,7 +115,7 @@ class FixAxisph : public Fix {
   int heat_scheme;          // conduction integration: keyword heat
   double embed_max;    // largest allowed share of an atom's kernel sum from other bodies
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp, idx_contact,
-      idx_estore, idx_rhostart, idx_valpha, idx_vdiv;
+      idx_estore, idx_rhostart, idx_valpha, idx_vdiv, idx_qvisc;
 
   // attached by pair axisph
   const std::vector<Axisph::Material> *mat;
