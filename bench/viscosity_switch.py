@@ -28,7 +28,7 @@ from axisph.thermo import parse_log, thermo
 from common import DATA, DOCS, IMPACT, IMPACT_OUTPUT, PLATE
 
 SWITCHES = ("balsara", "cullen")
-SHOWN = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "epsp_layer_20ns",
+SHOWN = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_8_12ns_GPa", "epsp_layer_20ns",
          "height_40ns_um", "jet_particles_40ns")
 
 
@@ -53,7 +53,7 @@ def impact(level: int, switch: str) -> dict:
            "stop": next((line.split("ERROR")[-1].strip(": ")[:160]
                          for line in result.output.splitlines() if "ERROR" in line), "")}
     frames = read_dump(out / "impact.dump")
-    numbers = key_numbers(frames, log).values
+    numbers = key_numbers(frames, log, axis=read_dump(out / "impact.dump.axis")).values
     # where the viscous heat is: the share of it in the 1 % of the Al particles that hold
     # most, and the largest temperature rise it gives one particle (q / C_V), last frame
     last = frames[-1]

@@ -37,13 +37,21 @@ def test_impact_regression(tmp_path: Path) -> None:
 def test_impact_key_numbers_level1(tmp_path: Path) -> None:
     result = run_deck(IMPACT, tmp_path, level=1, dump="impact.dump")
     log = parse_log(result.output)
-    numbers = key_numbers(read_dump(tmp_path / "impact.dump"), log)
+    axis = read_dump(tmp_path / "impact.dump.axis")
+    numbers = key_numbers(read_dump(tmp_path / "impact.dump"), log, axis=axis)
+    # the axis dump every 0.5 ns: nine frames from 8 to 12 ns, all of them of atoms within
+    # 1.5 spacings of the axis
+    window = [f for f in axis if 8e-9 - 1e-10 <= f.time <= 12e-9 + 1e-10]
+    assert len(window) == 9
+    assert all(np.max(f["x"]) < 1.5 * log["dx"] for f in window)
     # energy of the two-body impact within 1 % of the impact energy, no interpenetration
     assert abs(numbers["energy_error_of_KE0"]) < 0.01
     assert numbers["max_penetration_dx"] <= 1.0
     # the paper's bounds on the physics at this coarse level: strong compression at the
     # interface, thermal softening in the hot layer, a plastic layer at the interface
     assert -2.5 < numbers["sig_zz_axis_interface_10ns_GPa"] < -0.5
+    # (its mean over 8-12 ns at this level: about -0.5 GPa, the paper's -1.6 at level 8)
+    assert -2.5 < numbers["sig_zz_axis_interface_8_12ns_GPa"] < -0.3
     assert numbers["vm_layer_over_rest_20ns"] < 0.8
     assert numbers["epsp_layer_20ns"] > 2.0 * numbers["epsp_rest_20ns"]
     assert 200.0 < numbers["T_max_rstar_20ns_C"] < 660.0

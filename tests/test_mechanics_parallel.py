@@ -69,7 +69,7 @@ variable strength index "johnson/cook {JOHNSON_COOK}"
 
 
 STATE = ("fix sph_STATE all property/atom d_rho d_temp d_szz d_srr d_szr d_epsp d_epsdotp"
-         " d_contact d_estore d_rhostart d_valpha d_vdiv d_qvisc"
+         " d_contact d_estore d_rhostart d_valpha d_vdiv d_qvisc d_qart"
          " rmass ghost yes\n")
 DATA_SETUP = """
 units si

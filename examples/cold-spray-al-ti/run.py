@@ -162,6 +162,7 @@ def main() -> None:
         variables["resume"] = args.resume
         variables["dump"] = RESUMED_DUMP
         (out / RESUMED_DUMP).unlink(missing_ok=True)
+        (out / f"{RESUMED_DUMP}.axis").unlink(missing_ok=True)
         earlier = (out / "log.txt").read_text()
     stopped = ""
     if args.analyse:
@@ -182,6 +183,9 @@ def main() -> None:
             # come from this run
             t_restart = float(parse_log(result.output)["thermo"].time[0])
             merge_resumed_dump(out / "impact.dump", out / RESUMED_DUMP, t_restart)
+            if (out / f"{RESUMED_DUMP}.axis").exists():
+                merge_resumed_dump(out / "impact.dump.axis", out / f"{RESUMED_DUMP}.axis",
+                                   t_restart)
         if result.returncode != 0 or result.error:
             raise SystemExit(f"the impact run failed after {result.wall:.1f} s:\n"
                              f"{result.output[-3000:]}\n(evaluate what it reached with "
@@ -191,7 +195,9 @@ def main() -> None:
     frames = read_dump(out / "impact.dump")
     if frames[-1].time < log["t0"] + 19.9e-9:
         raise SystemExit("the run did not reach 20 ns after contact: no key numbers")
-    numbers = key_numbers(frames, log)
+    # the axis column every 0.5 ns (runs of earlier versions of the deck have none)
+    axis_dump = out / "impact.dump.axis"
+    numbers = key_numbers(frames, log, axis=read_dump(axis_dump) if axis_dump.exists() else None)
     if not stopped:
         figures(frames, log, out, tag)
 

@@ -95,6 +95,19 @@ def _interface_stress(f10: Frame, dx: float, fix: str) -> float:
     return float(np.mean(f10[f"f_{fix}[4]"][near]) / 1e9)
 
 
+# the window of the time-averaged axial stress at the interface (s after contact)
+STRESS_WINDOW = (8e-9, 12e-9)
+
+
+def _windowed_interface_stress(axis: list[Frame], dx: float, fix: str, t0: float) -> float:
+    """Mean over the frames of the axis dump within STRESS_WINDOW of the interface sig_zz
+    (GPa) of :func:`_interface_stress`; NaN if the window holds fewer than three frames."""
+    # a frame is written at the first step at or after its time: a tenth of a ns of slack
+    lo, hi = t0 + STRESS_WINDOW[0] - 1e-10, t0 + STRESS_WINDOW[1] + 1e-10
+    values = [_interface_stress(f, dx, fix) for f in axis if lo <= f.time <= hi]
+    return float(np.mean(values)) if len(values) >= 3 else float("nan")
+
+
 def _plastic_flow_stops(thermo: Thermo, t0: float) -> float:
     """The time (ns) after which the mean plastic strain rate of Al stays below 2 % of
     its peak."""
@@ -131,7 +144,8 @@ def _at_40ns(first: Frame, last: Frame, dx: float) -> dict[str, float]:
     return out
 
 
-def key_numbers(frames: list[Frame], log: dict[str, object], fix: str = "sph") -> KeyNumbers:
+def key_numbers(frames: list[Frame], log: dict[str, object], fix: str = "sph",
+                axis: list[Frame] | None = None) -> KeyNumbers:
     """Evaluate the key numbers at the paper's times after first contact t0.
 
     Parameters
@@ -142,6 +156,9 @@ def key_numbers(frames: list[Frame], log: dict[str, object], fix: str = "sph") -
         :func:`axisph.thermo.parse_log` of the run.
     fix
         ID of fix axisph in the deck, whose per-atom output columns the dump holds.
+    axis
+        The frames of the axis dump (``<dump>.axis``: the axis column every 0.5 ns), for
+        the time-averaged stress at the interface; without them that number is NaN.
 
     Returns
     -------
@@ -155,6 +172,8 @@ def key_numbers(frames: list[Frame], log: dict[str, object], fix: str = "sph") -
     out = _at_r_star(f20, dx)
     out["sig_zz_axis_interface_10ns_GPa"] = _interface_stress(frame_at(frames, t0 + 10e-9),
                                                               dx, fix)
+    out["sig_zz_axis_interface_8_12ns_GPa"] = (
+        _windowed_interface_stress(axis, dx, fix, t0) if axis else float("nan"))
     last = frames[-1]
     stopped = last.time < t0 + 39.9e-9
     # of a run that stopped early the end of the plastic flow is not known
@@ -187,6 +206,8 @@ KEY_NUMBERS: dict[str, KeyNumber] = {
     "T_max_rstar_20ns_C": KeyNumber("max T in Al at r* = 9 um, 20 ns (C)",
                                     "~400 (local layer up to ~420; ~600 without conduction)"),
     "hot_layer_nm": KeyNumber("thickness of the hot layer (nm)", "< 400"),
+    "sig_zz_axis_interface_8_12ns_GPa": KeyNumber(
+        "sig_zz on the axis at the interface, mean over 8-12 ns (GPa)", "~ -1.6 (at 10 ns)"),
     "sig_zz_axis_interface_10ns_GPa": KeyNumber(
         "sig_zz on the axis at the interface, 10 ns (GPa)", "~ -1.6"),
     "plastic_flow_stops_ns": KeyNumber("plastic flow in the particle stops (ns)", "~30"),

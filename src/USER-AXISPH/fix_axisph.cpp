@@ -57,11 +57,12 @@ static constexpr double FORCE_STEP = 0.25;
 // temperature, deviatoric stress, equivalent plastic strain and its rate, contact with
 // another body, cold work, the density the fix assigned (0 once a run has started), the
 // memory of the viscosity switch (its share and the velocity divergence of the last step),
-// the heat per unit mass the artificial viscosity has put in
+// the heat per unit mass the artificial viscosity has put in, the work per unit mass of
+// the artificial stress (stored: it is no heat)
 static const char *const STATE_NAMES[] = {"rho",     "temp",    "szz",      "srr",
                                           "szr",     "epsp",    "epsdotp",  "contact",
                                           "estore",  "rhostart", "valpha",  "vdiv",
-                                          "qvisc"};
+                                          "qvisc",   "qart"};
 static constexpr int NSTATE = sizeof(STATE_NAMES) / sizeof(STATE_NAMES[0]);
 // values per atom of the forward communication with mechanics (rho, T, S, v, contact,
 // viscosity switch)
@@ -158,7 +159,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   energies_step = -1;
   dt_set = speed_start = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
-  idx_contact = idx_estore = idx_rhostart = idx_valpha = idx_vdiv = idx_qvisc = -1;
+  idx_contact = idx_estore = idx_rhostart = idx_valpha = idx_vdiv = idx_qvisc = idx_qart = -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -326,7 +327,7 @@ uint64_t FixAxisph::state_checksum() const
 {
   const int index[] = {idx_rho,     idx_temp,     idx_szz,    idx_srr,
                        idx_szr,     idx_epsp,     idx_epsdotp, idx_contact,
-                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv, idx_qvisc};
+                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv, idx_qvisc, idx_qart};
   uint64_t mine = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     uint64_t h = mix(static_cast<uint64_t>(atom->tag[i]));
@@ -422,7 +423,7 @@ void FixAxisph::find_state()
 {
   int *idx[] = {&idx_rho,     &idx_temp,   &idx_szz,      &idx_srr,
                 &idx_szr,     &idx_epsp,   &idx_epsdotp,  &idx_contact,
-                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv, &idx_qvisc};
+                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv, &idx_qvisc, &idx_qart};
   int flag, cols;
   for (int m = 0; m < NSTATE; m++) {
     *idx[m] = atom->find_custom(STATE_NAMES[m], flag, cols);
@@ -905,6 +906,7 @@ void FixAxisph::final_integrate()
   double **f = atom->f;
   const double *rmass = atom->rmass;
   double *rho = density(), *temp = temperature(), *qvisc = custom(idx_qvisc);
+  double *qart = custom(idx_qart);
   const int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -917,6 +919,7 @@ void FixAxisph::final_integrate()
     temp[i] = m.heated(rho[i], temp[i], dt * (term[T_VISCOUS] + term[T_SLIDING]) / m.cv);
     local[0] += dt * rmass[i] * term[T_VISCOUS];
     qvisc[i] += dt * term[T_VISCOUS];
+    qart[i] += dt * term[T_ARTIFICIAL];
     local[1] += dt * rmass[i] * term[T_SLIDING];
     if (!(mask[i] & motionbit)) {
       // an atom another fix moves works on the others through the forces of this pair style
@@ -1224,6 +1227,7 @@ FixAxisph::Energies FixAxisph::sum_energies() const
   const double *rho = density(), *temp = temperature();
   const double *szz = stress_zz(), *srr = stress_rr(), *szr = stress_zr();
   const double *epsp = plastic_strain(), *epsdotp = plastic_rate(), *estore = custom(idx_estore);
+  const double *qart = custom(idx_qart);
   double *rmass = atom->rmass;
   double **v = atom->v;
   int *type = atom->type;
@@ -1236,7 +1240,7 @@ FixAxisph::Energies FixAxisph::sum_energies() const
     const Axisph::ParticleState p{rho[i],  temp[i],    {szz[i], srr[i], szr[i]},
                                   epsp[i], epsdotp[i], estore[i]};
     if (mask[i] & motionbit) local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
-    local[1] += rmass[i] * m.total_energy(p);
+    local[1] += rmass[i] * (m.total_energy(p) + qart[i]);
     if (mech) local[2] += terms[i][T_CONTACT_ENERGY];
     local[3] += rmass[i] * m.cv * temp[i];
   }

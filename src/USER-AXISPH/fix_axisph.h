@@ -75,7 +75,8 @@ class FixAxisph : public Fix {
   // on it; Shepard sums W~ over all bodies (also ghosts) and W over the own one; the
   // viscosity switch (also ghosts)
   enum { E_ZZ, E_RR, E_TT, E_ZR, E_SPIN, NSTRAIN };
-  enum { T_VISCOUS, T_SLIDING, T_CONTACT_ENERGY, T_CONTACT_STIFFNESS, T_SIGNAL, T_ERODED, NTERMS };
+  enum { T_VISCOUS, T_SLIDING, T_CONTACT_ENERGY, T_CONTACT_STIFFNESS, T_SIGNAL, T_ERODED,
+         T_ARTIFICIAL, NTERMS };
   double **strain_rate() const { return strain; }
   double **step_terms() const { return terms; }
   double **pair_force() const { return fpair; }
@@ -115,7 +116,7 @@ class FixAxisph : public Fix {
   int heat_scheme;          // conduction integration: keyword heat
   double embed_max;    // largest allowed share of an atom's kernel sum from other bodies
   int idx_rho, idx_temp, idx_szz, idx_srr, idx_szr, idx_epsp, idx_epsdotp, idx_contact,
-      idx_estore, idx_rhostart, idx_valpha, idx_vdiv, idx_qvisc;
+      idx_estore, idx_rhostart, idx_valpha, idx_vdiv, idx_qvisc, idx_qart;
 
   // attached by pair axisph
   const std::vector<Axisph::Material> *mat;

@@ -77,8 +77,8 @@ enum { SH_LRR, SH_LZZ, SH_LRZ, SH_URR, SH_UZZ, SH_URZ, SH_WTILDE, SH_SPREAD, SH_
        NSHEP };
 // columns of msum: velocity gradients (strain rates), the SPH force and heating sums and
 // the contact forces, energy and stiffness (momentum)
-enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_SLIDE, SUM_PFZ,
-       SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, NSUM };
+enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_ART, SUM_SLIDE,
+       SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, NSUM };
 // columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
 // form), the gradient corrections L and U, sound speed, density, area, radius, viscosity
 // switch, Shepard sum W of the own body
@@ -1379,7 +1379,7 @@ void PairAxisph::momentum()
   if (any_contact) penalty_pass();
 
   // the force sums only, and the contact ones where bodies touch
-  if (force->newton_pair) halo.reverse(msum[0], NSUM, SUM_FZ, any_contact ? NSUM - SUM_FZ : 3);
+  if (force->newton_pair) halo.reverse(msum[0], NSUM, SUM_FZ, any_contact ? NSUM - SUM_FZ : 4);
   finish_forces();
 }
 
@@ -1404,7 +1404,7 @@ void PairAxisph::momentum()
      eq. 9, divided by W_a (not exactly the adjoint of the force)
    ART adds the repulsion of tensile pairs fn (R_a g_a + R_b g_b) (artificial
    stress R of rows art, fn = f^n its pair factor; r-weighted like the
-   stresses), whose work is heat like the viscosity's
+   stresses), whose work is kept apart from the heat (it can be negative)
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -1412,7 +1412,7 @@ namespace {
 struct PairTerms {
   double gar, gaz, gbr, gbz;    // L-corrected gradients (radial force, radial velocity)
   double uar, uaz, ubr, ubz;    // U-corrected gradients (axial force, axial velocity)
-  double fr, fz, heat;
+  double fr, fz, heat, art;    // force, viscous heating, work of the artificial stress
 };
 
 template <bool AXISYM, bool CONSERVE, bool IMAGE, bool ART, bool SPLIT = true>
@@ -1465,6 +1465,7 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
   t.fr = ar + br + pi * mgr;
   t.fz = IMAGE ? 0.0 : az + bz + pi * mgz;
   t.heat = 0.5 * pi * (dvr * mgr + (IMAGE ? 0.0 : dvz * mgz));
+  t.art = 0.0;
   if (ART) {
     // R of b as a sees it: a mirror image has the reflected shear component and radius
     const int qa = 3 * a, qb = 3 * b;
@@ -1478,7 +1479,7 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
     const double tr = fn * (ra * cr + rb * er), tz = IMAGE ? 0.0 : fn * (ra * cz + rb * ez);
     t.fr += tr;
     t.fz += tz;
-    t.heat += 0.5 * (dvr * tr + dvz * tz);
+    t.art = 0.5 * (dvr * tr + dvz * tz);
   }
   return t;
 }
@@ -1552,11 +1553,13 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   suma[SUM_FZ] += vb * t.fz;
   suma[SUM_FR] += vb * t.fr;
   suma[SUM_VISC] += vb * t.heat;
+  suma[SUM_ART] += vb * t.art;
   if (is_contact) suma[SUM_SLIDE] += vb * slide;
   if (own_b) {
     sumb[SUM_FZ] -= va * t.fz;
     sumb[SUM_FR] -= va * t.fr;
     sumb[SUM_VISC] += va * t.heat;
+    sumb[SUM_ART] += va * t.art;
     if (is_contact) sumb[SUM_SLIDE] += va * slide;
   }
 }
@@ -1776,8 +1779,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
   const double va = pd[NPD * i + PD_VOL];
 
-  double fz = 0.0, fr = 0.0, heat = 0.0;
-#pragma omp simd reduction(+ : fz, fr, heat)
+  double fz = 0.0, fr = 0.0, heat = 0.0, work = 0.0;
+#pragma omp simd reduction(+ : fz, fr, heat, work)
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
@@ -1791,16 +1794,19 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     fz += vb * t.fz;
     fr += vb * t.fr;
     heat += vb * t.heat;
+    work += vb * t.art;
     const double so = (j < nown) ? va : 0.0;
     const int row = NSUM * j;
     sums[row + SUM_FZ] -= so * t.fz;
     sums[row + SUM_FR] -= so * t.fr;
     sums[row + SUM_VISC] += so * t.heat;
+    sums[row + SUM_ART] += so * t.art;
   }
   double *sum_i = sums + NSUM * i;
   sum_i[SUM_FZ] += fz;
   sum_i[SUM_FR] += fr;
   sum_i[SUM_VISC] += heat;
+  sum_i[SUM_ART] += work;
 }
 
 /* ----------------------------------------------------------------------
@@ -1828,6 +1834,7 @@ void PairAxisph::finish_forces()
     const double rr = 1.0 / (rho[i] * (axisym ? x[i][0] : 1.0));
     double *term = terms[i];
     term[FixAxisph::T_VISCOUS] = sum[SUM_VISC] * rr;
+    term[FixAxisph::T_ARTIFICIAL] = sum[SUM_ART] * rr;
     term[FixAxisph::T_SLIDING] = (sum[SUM_SLIDE] + sum[SUM_FRICTION]) * rr;
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
