@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -25,7 +26,10 @@ from axisph.impact import key_numbers
 from axisph.materials import load
 from axisph.runner import run_lammps
 from axisph.thermo import parse_log, thermo
-from common import DATA, DOCS, IMPACT, IMPACT_OUTPUT, PLATE
+from common import DATA, DOCS, IMPACT, IMPACT_OUTPUT, PLATE, ROOT
+
+sys.path.insert(0, str(ROOT / "tests"))
+from test_mechanics import AL_RHO, C_L, wave_front
 
 SWITCHES = ("balsara", "cullen")
 SHOWN = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_8_12ns_GPa", "epsp_layer_20ns",
@@ -67,13 +71,14 @@ def impact(level: int, switch: str) -> dict:
 
 
 def plate(switch: str) -> dict:
-    """The elastic plate impact at 10 m/s: the mean -sig_zz behind the front, 0.7-1.3 ns,
-    over rho c_L v, and its largest deviation along the column next to the axis."""
-    al = load("Al-paper")
-    c_l = np.sqrt((al.bulk_modulus + 4.0 * al.shear_modulus / 3.0) / al.rho0)
-    plateau = al.rho0 * c_l * 10.0
+    """The elastic plate impact at 10 m/s: the mean -sig_zz behind the front (the test's
+    wave_front), 0.7-1.3 ns, over rho c_L v, and the largest deviation of a particle of
+    that band of the column next to the axis."""
+    dx, column = 0.25e-6, 0.125e-6
+    plateau = AL_RHO * C_L * 10.0
     with tempfile.TemporaryDirectory() as tmp:
-        result = run_lammps(PLATE, cwd=Path(tmp), variables={"visc": switch, "v": 10.0})
+        result = run_lammps(PLATE, cwd=Path(tmp),
+                            variables={"visc": switch, "v": 10.0, "dx": dx})
         if not result.ok:
             return {"switch": switch, "stop": result.output[-300:]}
         frames = read_dump(Path(tmp) / "plate.dump")
@@ -81,16 +86,11 @@ def plate(switch: str) -> dict:
     for f in frames:
         if not 0.7e-9 < f.time < 1.3e-9:
             continue
-        column = np.abs(f["x"] - 0.125e-6) < 0.15e-6
-        z, s = f["y"][column], -f["f_sph[4]"][column] / plateau
-        order = np.argsort(z)
-        z, s = z[order], s[order]
-        up = z > 0
-        k = int(np.argmax(s[up] < 0.5))
-        front = z[up][k]
-        inner = up & (z > 1e-6) & (z < front - 1.5e-6)
-        means.append(float(np.mean(s[inner])))
-        worst = max(worst, float(np.max(np.abs(s[inner] - 1.0))))
+        front, level = wave_front(f, column, dx, plateau)
+        means.append(level / plateau)
+        z, s = f["y"], -f["f_sph[4]"] / plateau
+        band = (np.abs(f["x"] - column) < 0.6 * dx) & (z > 1e-6) & (z < front - 1.5e-6)
+        worst = max(worst, float(np.max(np.abs(s[band] - 1.0))))
     return {"switch": switch, "plateau_mean": float(np.mean(means)), "plateau_worst": worst}
 
 

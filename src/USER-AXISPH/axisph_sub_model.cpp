@@ -7,7 +7,8 @@
 #include "axisph_sub_model.h"
 
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 using namespace LAMMPS_NS::Axisph;
 
@@ -50,8 +51,8 @@ void SubModel::fail(const std::string &message) const
 
 std::string LAMMPS_NS::Axisph::number(double value)
 {
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.15g", value);
-  return buf;
+  std::ostringstream out;
+  out << std::setprecision(15) << value;
+  return out.str();
 }
 

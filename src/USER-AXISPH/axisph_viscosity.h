@@ -16,6 +16,13 @@
 namespace LAMMPS_NS {
 namespace Axisph {
 
+// Balsara's factor (J. Comput. Phys. 121, 357, 1995) |div v| / (|div v| + |curl v| +
+// 1e-4 c / h): 0 in pure shear and rigid rotation, 1 in pure compression or expansion
+inline double balsara_factor(double div, double curl, double c, double h)
+{
+  return fabs(div) / (fabs(div) + fabs(curl) + 1.0e-4 * c / h);
+}
+
 // Monaghan's viscosity: for particles a, b at r_a - r_b = (dr, dz) with v_b - v_a =
 // (dvr, dvz), mu = h (v_ba . r_ba) / (r^2 + eps h^2) and, for approaching pairs only,
 // Pi = f_ab (alpha cbar mu - beta mu^2) rhobar with the pair's mean sound speed and
@@ -41,11 +48,9 @@ class Viscosity : public SubModel {
   // the switch f of a particle with velocity divergence div and curl |curl| (sound speed c,
   // smoothing length h): 1 for the paper's form
   virtual double factor(double div, double curl, double c, double h) const = 0;
-  // true if the switch has a memory: a per-particle value a and the divergence of the
-  // last step, which switch_after_step() advances
-  virtual bool has_memory() const { return false; }
-  // the switch after a step dt of a particle with memory (a, div_last), which it
-  // updates; dt = 0 (the setup of a run) records div only
+  // the switch after a step dt; a switch with a memory (the per-particle share a and the
+  // divergence of the last step) updates it, dt = 0 (the setup of a run) records div only;
+  // one without is factor()
   virtual double switch_after_step(double div, double curl, double c, double h,
                                    double /*dt*/, double & /*a*/, double & /*div_last*/) const
   {
@@ -91,7 +96,7 @@ class ViscosityBalsara : public Viscosity {
   int num_input_coeffs() const override { return 3; }
   double factor(double div, double curl, double c, double h) const override
   {
-    const double f = fabs(div) / (fabs(div) + fabs(curl) + 1.0e-4 * c / h);
+    const double f = balsara_factor(div, curl, c, h);
     return (f < fmin) ? fmin : f;
   }
   bool set_option(const std::string &name, double value) override;
@@ -121,9 +126,8 @@ class ViscosityCullenDehnen : public Viscosity {
   std::vector<double> default_coeffs() const override { return {1.0, 2.0, 0.01, 0.05, 0.05}; }
   double factor(double div, double curl, double c, double h) const override
   {
-    return fabs(div) / (fabs(div) + fabs(curl) + 1.0e-4 * c / h);
+    return balsara_factor(div, curl, c, h);
   }
-  bool has_memory() const override { return true; }
   double switch_after_step(double div, double curl, double c, double h, double dt, double &a,
                            double &div_last) const override;
   bool set_option(const std::string &name, double value) override;

@@ -325,9 +325,12 @@ static uint64_t bits(double value)
 
 uint64_t FixAxisph::state_checksum() const
 {
-  const int index[] = {idx_rho,     idx_temp,     idx_szz,    idx_srr,
-                       idx_szr,     idx_epsp,     idx_epsdotp, idx_contact,
-                       idx_estore,  idx_rhostart, idx_valpha,  idx_vdiv, idx_qvisc, idx_qart};
+  // every property of the state, by its name (the order of STATE_NAMES)
+  int index[NSTATE];
+  for (int m = 0; m < NSTATE; m++) {
+    int flag, cols;
+    index[m] = atom->find_custom(STATE_NAMES[m], flag, cols);
+  }
   uint64_t mine = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     uint64_t h = mix(static_cast<uint64_t>(atom->tag[i]));
@@ -421,9 +424,10 @@ void FixAxisph::post_constructor()
 
 void FixAxisph::find_state()
 {
-  int *idx[] = {&idx_rho,     &idx_temp,   &idx_szz,      &idx_srr,
-                &idx_szr,     &idx_epsp,   &idx_epsdotp,  &idx_contact,
-                &idx_estore,  &idx_rhostart, &idx_valpha, &idx_vdiv, &idx_qvisc, &idx_qart};
+  int *idx[] = {&idx_rho,     &idx_temp,    &idx_szz,    &idx_srr,      &idx_szr,
+                &idx_epsp,    &idx_epsdotp, &idx_contact, &idx_estore,  &idx_rhostart,
+                &idx_valpha,  &idx_vdiv,    &idx_qvisc,   &idx_qart};
+  static_assert(sizeof(idx) / sizeof(idx[0]) == NSTATE, "an index for every state name");
   int flag, cols;
   for (int m = 0; m < NSTATE; m++) {
     *idx[m] = atom->find_custom(STATE_NAMES[m], flag, cols);

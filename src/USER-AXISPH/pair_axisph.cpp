@@ -1186,6 +1186,13 @@ void PairAxisph::invert_moments(double *l) const
   l[RZ] = 0.5 * sin2 * (inv1 - inv2);
 }
 
+// a particle whose matrix is stretched below tear rho0 (fix axisph torn erode; tear = 0:
+// never) is torn and carries no stress
+static bool is_torn(const Material &m, double rho, double temp, double tear)
+{
+  return m.matrix_density(rho, temp) < tear * m.rho0;
+}
+
 /* ----------------------------------------------------------------------
    areas, pressures and the per-atom data of the pair loops of owned and ghost
    atoms;
@@ -1214,7 +1221,7 @@ void PairAxisph::update_pairdata()
     const Material &m = mat[type[i]];
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
     // an eroded or torn particle carries no stress
-    const bool torn = m.matrix_density(rho[i], temp[i]) < tear * m.rho0;
+    const bool torn = is_torn(m, rho[i], temp[i], tear);
     const double keep = (shep[i][SH_WBODY] < erode || torn) ? 0.0 : 1.0;
     press[i] = keep * m.pressure(rho[i], temp[i]);
     double *row = pairdata[i];
@@ -1304,7 +1311,6 @@ void PairAxisph::strain_rates()
   double **terms = fix->step_terms();
   const double *wbody = fix->body_shepard_sum();
   // a switch with memory advances once per step; the setup of a run records the divergence
-  const bool memory = viscosity->has_memory();
   const double dt = update->setupflag ? 0.0 : update->dt;
   double *share = fix->viscosity_share();
   double *div_last = fix->divergence_last();
@@ -1323,13 +1329,10 @@ void PairAxisph::strain_rates()
     e[FixAxisph::E_SPIN] = 0.5 * (sum[SUM_DUDR] - sum[SUM_DVDZ]) * winv;
     const double div = e[FixAxisph::E_ZZ] + e[FixAxisph::E_RR] + e[FixAxisph::E_TT];
     const double curl = 2.0 * e[FixAxisph::E_SPIN], c = pairdata[i][PD_C];
-    switches[i] = memory ? viscosity->switch_after_step(div, curl, c, kernel.h, dt, share[i],
-                                                        div_last[i])
-                         : viscosity->factor(div, curl, c, kernel.h);
+    switches[i] = viscosity->switch_after_step(div, curl, c, kernel.h, dt, share[i], div_last[i]);
     terms[i][FixAxisph::T_SIGNAL] = viscosity->signal_speed(switches[i], div, kernel.h);
     // 1: eroded (too few neighbours of its body), 2: torn (density below the fix's limit)
-    const Material &m = mat[atom->type[i]];
-    const bool torn = m.matrix_density(rho[i], temp[i]) < tear * m.rho0;
+    const bool torn = is_torn(mat[atom->type[i]], rho[i], temp[i], tear);
     terms[i][FixAxisph::T_ERODED] = torn ? 2.0 : (wbody[i] < erode) ? 1.0 : 0.0;
   }
   // the momentum pass of the setup reads the switches of the ghosts; in a step they come
@@ -1379,7 +1382,9 @@ void PairAxisph::momentum()
   if (any_contact) penalty_pass();
 
   // the force sums only, and the contact ones where bodies touch
-  if (force->newton_pair) halo.reverse(msum[0], NSUM, SUM_FZ, any_contact ? NSUM - SUM_FZ : 4);
+  // (SUM_ART only with the artificial stress)
+  if (force->newton_pair)
+    halo.reverse(msum[0], NSUM, SUM_FZ, any_contact ? NSUM - SUM_FZ : (art_eps > 0.0 ? 4 : 3));
   finish_forces();
 }
 
@@ -1553,13 +1558,13 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   suma[SUM_FZ] += vb * t.fz;
   suma[SUM_FR] += vb * t.fr;
   suma[SUM_VISC] += vb * t.heat;
-  suma[SUM_ART] += vb * t.art;
+  if (art) suma[SUM_ART] += vb * t.art;
   if (is_contact) suma[SUM_SLIDE] += vb * slide;
   if (own_b) {
     sumb[SUM_FZ] -= va * t.fz;
     sumb[SUM_FR] -= va * t.fr;
     sumb[SUM_VISC] += va * t.heat;
-    sumb[SUM_ART] += va * t.art;
+    if (art) sumb[SUM_ART] += va * t.art;
     if (is_contact) sumb[SUM_SLIDE] += va * slide;
   }
 }
@@ -1794,19 +1799,19 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     fz += vb * t.fz;
     fr += vb * t.fr;
     heat += vb * t.heat;
-    work += vb * t.art;
+    if (ART) work += vb * t.art;
     const double so = (j < nown) ? va : 0.0;
     const int row = NSUM * j;
     sums[row + SUM_FZ] -= so * t.fz;
     sums[row + SUM_FR] -= so * t.fr;
     sums[row + SUM_VISC] += so * t.heat;
-    sums[row + SUM_ART] += so * t.art;
+    if (ART) sums[row + SUM_ART] += so * t.art;
   }
   double *sum_i = sums + NSUM * i;
   sum_i[SUM_FZ] += fz;
   sum_i[SUM_FR] += fr;
   sum_i[SUM_VISC] += heat;
-  sum_i[SUM_ART] += work;
+  if (ART) sum_i[SUM_ART] += work;
 }
 
 /* ----------------------------------------------------------------------
