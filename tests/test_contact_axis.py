@@ -61,6 +61,20 @@ def test_isolated_body_keeps_its_axial_momentum(tmp_path: Path, pair: str, state
     assert np.max(np.abs(table["v_pz"])) < 1e-12 * table["v_mc"][0]
 
 
+
+def test_isolated_body_keeps_its_axial_momentum_shepard_cullen(tmp_path: Path) -> None:
+    # the Shepard momentum form with the cullen switch, hot ring (with the compressed ring
+    # this pair of options drifts by more than the watchdog's 5 % within 6 ns: the Shepard
+    # form does not conserve energy exactly and cullen damps less)
+    pair = "momentum shepard viscosity cullen 1 2 0.01"
+    result = run_text(SPHERE.format(pair=pair, material=AL,
+                                    state=RING + "set region ring d_temp 354"), tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    table = thermo_tables(result.output)[-1]
+    assert table["Time"][-1] > 50e-9
+    assert np.max(np.abs(table["v_pz"])) < 1e-12 * table["v_mc"][0]
+
+
 HOT = SPHERE.replace("run 1100", """
 compute pmax all reduce max f_sph[3]
 compute pmin all reduce min f_sph[3]
@@ -69,13 +83,15 @@ thermo_style custom step c_pmax c_pmin c_vmax
 run 200""")
 
 
-@pytest.mark.parametrize("before", ["", "balance 1.0 shift x 5 1.1", "run 0"])
-def test_hot_body_starts_at_zero_pressure_in_any_deck_order(tmp_path: Path, before: str) -> None:
+@pytest.mark.parametrize("before,pair", [("", ""), ("balance 1.0 shift x 5 1.1", ""),
+                                         ("run 0", ""), ("", "viscosity cullen 1 2 0.01")])
+def test_hot_body_starts_at_zero_pressure_in_any_deck_order(tmp_path: Path, before: str,
+                                                            pair: str) -> None:
     # the zero-pressure density follows the temperature set after commands that initialise
     # LAMMPS (balance, run 0): the hot sphere starts and stays at rest without pressure
     # (at 293 K density it would carry Gamma rho C_V dT = 0.86 GPa)
     state = before + "\nset group all d_temp 473.15"
-    result = run_text(HOT.format(pair="", material=AL, state=state), tmp_path)
+    result = run_text(HOT.format(pair=pair, material=AL, state=state), tmp_path)
     assert result.returncode == 0, result.output[-2000:]
     table = thermo_tables(result.output)[-1]
     assert np.max(np.abs(table["c_pmax"])) < 1e3 and np.max(np.abs(table["c_pmin"])) < 1e3
