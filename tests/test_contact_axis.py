@@ -248,11 +248,11 @@ def test_viscous_heat_per_atom_sums_to_the_total(tmp_path: Path) -> None:
 
 def test_artificial_stress_work_is_stored_not_heat(tmp_path: Path) -> None:
     # a free elastic sphere whose ring is stretched (below rho0: in tension): with the
-    # artificial stress its work (d_qart, per mass) is not zero and is part of the
-    # internal energy, so the energy drift stays that of the same run without it
+    # artificial stress (the default) its work (d_qart, per mass) is not zero and is part
+    # of the internal energy, so the energy drift stays that of the same run without it
     elastic = AL.split(" strength")[0] + " strength elastic"
     drifts = {}
-    for pair in ("", "artstress 0.3 4"):
+    for pair in ("artstress 0 4", ""):
         deck = SPHERE.format(pair=pair, material=elastic,
                              state=RING + "set region ring d_rho 2650").replace(
             "thermo_style custom step time v_pz v_mc",
@@ -265,5 +265,5 @@ def test_artificial_stress_work_is_stored_not_heat(tmp_path: Path) -> None:
         table = thermo_tables(result.output)[-1]
         drifts[pair] = np.max(np.abs(table["f_sph[15]"]))
         work = np.max(np.abs(table["v_qsum"]))
-        assert (work > 1e-2 * np.max(table["f_sph[4]"])) if pair else work == 0.0
-    assert drifts["artstress 0.3 4"] <= drifts[""]
+        assert work == 0.0 if pair else work > 1e-2 * np.max(table["f_sph[4]"])
+    assert drifts[""] <= drifts["artstress 0 4"]

@@ -92,13 +92,16 @@ def steps_of(result: RunResult) -> int:
 
 def test_stiff_impact_without_the_conduction_limit(tmp_path: Path) -> None:
     """With conductivities x 300, tau_2 is 15 times below tau_1 at level 1: sub-cycling and
-    RKL2 take the mechanical step and give the temperatures of the explicit run."""
+    RKL2 take the mechanical step and give the temperatures of the explicit run. The
+    artificial stress is off: the test compares the conduction steps, and with it the
+    mechanics' own dependence on the step adds to the difference (rkl2: rms 1.01 % of
+    the rise)."""
     frames, steps = {}, {}
     for heat in ("explicit", "subcycle", "rkl2"):
         work = tmp_path / heat
         work.mkdir()
-        result = run_deck(IMPACT, work, level=1, condscale=300, heat=heat, tend=3e-9,
-                          tdump=3e-9, restart=0, dump="impact.dump")
+        result = run_deck(IMPACT, work, level=1, condscale=300, heat=heat, artstress=0,
+                          tend=3e-9, tdump=3e-9, restart=0, dump="impact.dump")
         frames[heat] = read_dump(work / "impact.dump")[-1]
         steps[heat] = steps_of(result)
     ref = frames["explicit"]

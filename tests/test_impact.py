@@ -151,16 +151,17 @@ def test_killed_impact_resumes_from_its_restart_file(tmp_path: Path) -> None:
 
 
 def test_artificial_stress_keeps_energy(tmp_path: Path) -> None:
-    """The work of the artificial stress is heat: kinetic plus internal energy stays
+    """With the artificial stress (the deck's default) kinetic plus internal energy stays
     within 1 % of the impact energy, and the stress changes the run."""
-    result = run_deck(IMPACT, tmp_path, level=1, artstress=0.3, tend=20e-9, tdump=20e-9,
-                      restart=0, dump="impact.dump")
+    result = run_deck(IMPACT, tmp_path, level=1, tend=20e-9, tdump=20e-9, restart=0,
+                      dump="impact.dump")
     log = parse_log(result.output)
     thermo = log["thermo"]
     assert abs(thermo.total[-1] - thermo.total[0]) < 0.01 * thermo.kinetic[0]
     plain = tmp_path / "plain"
     plain.mkdir()
-    run_deck(IMPACT, plain, level=1, tend=20e-9, tdump=20e-9, restart=0, dump="impact.dump")
+    run_deck(IMPACT, plain, level=1, artstress=0, tend=20e-9, tdump=20e-9, restart=0,
+             dump="impact.dump")
     a = read_dump(tmp_path / "impact.dump")[-1]
     b = read_dump(plain / "impact.dump")[-1]
     assert np.max(np.abs(a["y"] - b["y"])) > 1e-3 * 0.4e-6

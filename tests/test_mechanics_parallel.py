@@ -61,7 +61,7 @@ variable dx index 0.5e-6
 variable kappa1 index 0.3
 variable alpha index 1.0
 variable visc index {{visc}}
-variable artstress index 0.0
+variable artstress index 0.3
 variable qmin index 0.0025
 variable temp index 293.15
 variable strength index "johnson/cook {JOHNSON_COOK}"

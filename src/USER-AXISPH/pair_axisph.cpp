@@ -51,6 +51,7 @@ using namespace Axisph;
 
 static constexpr double DEFAULT_HFAC = 2.0;
 static constexpr char DEFAULT_VISCOSITY[] = "balsara";
+static constexpr double DEFAULT_ART_EPS = 0.3;
 static constexpr double DEFAULT_ART_N = 4.0;
 // smallest eigenvalue ratio of the moment matrix the gradient correction keeps
 static constexpr double DEFAULT_QMIN = 0.2;
@@ -102,7 +103,7 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   momentum_form = CONSERVATIVE;
   viscosity = create<Viscosity>(Slot::VISCOSITY, DEFAULT_VISCOSITY);
   viscosity->set_coeffs({});
-  art_eps = 0.0;
+  art_eps = DEFAULT_ART_EPS;
   art_n = DEFAULT_ART_N;
   art_wref = 1.0;
   corr_qmin = DEFAULT_QMIN;
