@@ -192,10 +192,11 @@ def tensile_section(data):
                   "pairing in the intensely sheared layer" + shear + ", where the particle "
                   "areas shrink as the rings move outwards while h stays fixed" + crowd
                   + ". The artificial stress, which acts on tensile principal stresses "
-                  "only, does not remove it and changes the key numbers by less than 1.5 %; it is "
-                  "an option, off by default. An adaptive smoothing length (h following "
-                  "sqrt(S)) or a kernel without the pairing instability (Wendland) are the "
-                  "likely remedies and are not built."]
+                  "only, does not remove it and changes the key numbers by less than 1.5 %. It "
+                  "is on by default (eps = 0.3) for another reason: without it the molten tip "
+                  "of the rim jet clumps and blows up at level 4 (pair_style axisph doc). An "
+                  "adaptive smoothing length (h following sqrt(S)) is the likely remedy of the "
+                  "pairing in the shear band and is not built."]
     lines += ["", "![pairing](figures/tensile_pairing.png)", ""]
     return lines
 

@@ -80,17 +80,18 @@ def measure(folder: Path, output: str, dx: float) -> dict:
     frame = read_dump(folder / "final.dump")[-1]
     x, y, temp = frame["x"], frame["y"], frame["d_temp"]
     bottom = y < y.min() + 0.5 * dx
-    axis = x < dx
-    order = np.argsort(y[axis])
-    column = temp[axis][order]
+    # the layers of one spacing from the wall, over the inner quarter of the rod's diameter
+    # (r < D0 / 4): the mean temperature of each
+    inner = x < 0.25 * DIAMETER
+    layer = np.floor((y - y.min()) / dx + 0.5).astype(int)
+    layers = [float(temp[inner & (layer == k)].mean()) for k in range(6)]
     table = thermo_tables(output)[-1]
     ke0 = table["f_sph[4]"][0]
     hottest = int(np.argmax(temp))
     return {
         "length": float(y.max() - y.min() + dx),
         "foot": float(2.0 * x[bottom].max() + dx),
-        "face_rows": [float(t) for t in column[:6]],
-        "face_heights": [float(h) for h in np.sort(y[axis])[:6]],
+        "face_layers": layers,
         "tmax": float(temp.max()),
         "tmax_at": [float(x[hottest]), float(y[hottest])],
         "epsp_max": float(frame["d_epsp"].max()),
@@ -113,6 +114,13 @@ def run(cells: int, nprocs: int) -> dict:
     return row
 
 
+def skin(row: dict) -> bool:
+    """A hot skin: the layer at the wall more than twice as far above the second layer
+    as the second is above the third (a resolved gradient changes slowly over a layer)."""
+    t = row["face_layers"]
+    return t[0] - t[1] > 2.0 * abs(t[1] - t[2]) + 5.0
+
+
 def findings(rows: list[dict]) -> list[str]:
     """What the rows show: length and foot against the experiment at the finest spacing,
     the viscous heat with the spacing, and where the hottest particle sits."""
@@ -123,12 +131,16 @@ def findings(rows: list[dict]) -> list[str]:
          f"{100 * (fine['length'] / EXPERIMENT['length'] - 1):+.1f} % and the foot "
          f"{100 * (fine['foot'] / EXPERIMENT['foot'] - 1):+.1f} % from the experiment; the "
          "heat of the viscosity falls with the spacing ("
-         + ", ".join(f"{100 * r['viscous_heat']:.1f} %" for r in rows) + "). The axis "
-         "column has no hot skin (rows 1-3 within the gradient behind them at the finest "
-         "spacing), but the hottest particle sits in the impact face at a fixed number of "
-         f"spacings from the axis (r / dx = {where}) and gets hotter with each refinement ("
-         + ", ".join(f"{r['tmax']:.0f}" for r in rows) + " K): a feature of the spacing, not "
-         "converged."),
+         + ", ".join(f"{100 * r['viscous_heat']:.1f} %" for r in rows) + "). The layer at "
+         "the wall is hotter than the one behind it by "
+         + ", ".join(f"{r['face_layers'][0] - r['face_layers'][1]:.0f}" for r in rows)
+         + " K, while the second is hotter than the third by "
+         + ", ".join(f"{r['face_layers'][1] - r['face_layers'][2]:.0f}" for r in rows)
+         + " K: " + ("a hot skin of one particle layer at the wall, which does not shrink "
+                     "with the spacing" if skin(fine) else "no skin beyond the resolved "
+                     "gradient") + ". The hottest particle sits in the impact face at "
+         f"r / dx = {where} and reaches " + ", ".join(f"{r['tmax']:.0f}" for r in rows)
+         + " K."),
     ]
 
 
@@ -143,12 +155,12 @@ def write_page(rows: list[dict], command: str) -> None:
         (f"1988): final length {EXPERIMENT['length'] * 1e3:.2f} mm, foot diameter "
          f"{EXPERIMENT['foot'] * 1e3:.2f} mm."),
         "",
-        ("| cells across R | dx (mm) | particles | L_f (mm) | foot (mm) | T face row 1, 2, 3 (K) "
+        ("| cells across R | dx (mm) | particles | L_f (mm) | foot (mm) | T face layer 1, 2, 3 (K) "
          "| T max (K) at (r, z) mm | eps_p max | visc. heat / KE0 | drift | run (s) |"),
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        t = r["face_rows"]
+        t = r["face_layers"]
         lines.append(
             f"| {r['cells']} | {r['dx'] * 1e3:.4g} | {r['particles']} | {r['length'] * 1e3:.2f} | "
             f"{r['foot'] * 1e3:.2f} | {t[0]:.0f}, {t[1]:.0f}, {t[2]:.0f} | {r['tmax']:.0f} at "
@@ -157,9 +169,9 @@ def write_page(rows: list[dict], command: str) -> None:
             f"{r['seconds']:.0f} |")
     lines += [
         "",
-        "'T face row k' is the temperature of the k-th particle of the axis column",
-        "counted from the wall at the end of the run; a numerical hot skin would show as a",
-        "first row far hotter than the second, growing with resolution. The drift is the",
+        "'T face layer k' is the mean temperature of the particles of the k-th layer of",
+        "one spacing counted from the wall, within r < D0 / 4, at the end of the run; a",
+        "numerical hot skin shows as a first layer far hotter than the second. The drift is the",
         "energy drift of fix axisph over the largest kinetic energy; the viscous heat is",
         "that of the artificial viscosity (Balsara's switch, its default floor).",
         "",
@@ -190,7 +202,7 @@ def main() -> None:
         rows.append(run(cells, args.np))
         r = rows[-1]
         print(f"cells {cells}: L {r['length'] * 1e3:.2f} mm foot {r['foot'] * 1e3:.2f} mm "
-              f"face {r['face_rows'][:3]} tmax {r['tmax']:.0f} visc {r['viscous_heat']:.3f} "
+              f"face {[round(t) for t in r['face_layers'][:3]]} tmax {r['tmax']:.0f} visc {r['viscous_heat']:.3f} "
               f"drift {r['energy_drift']:.4f} {r['seconds']:.0f} s", flush=True)
     args.json.write_text(json.dumps({"command": command, "rows": rows}, indent=1) + "\n")
     write_page(rows, command)

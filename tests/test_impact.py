@@ -11,7 +11,7 @@ from axisph.dump import merge_resumed_dump, read_dump
 from axisph.impact import key_numbers
 from axisph.impedance import impedance_match
 from axisph.runner import run_lammps
-from axisph.thermo import parse_log
+from axisph.thermo import parse_log, thermo_tables
 from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
@@ -171,3 +171,26 @@ def test_impact_deck_rejects_an_unknown_balance_weight(tmp_path: Path) -> None:
     result = run_lammps(IMPACT, {"level": 1, "weight": "atoms"}, cwd=tmp_path)
     assert "ERROR: weight must be none or time, got atoms" in result.output
     assert result.returncode != 0
+
+
+def test_each_atom_reports_its_step_limit(tmp_path: Path) -> None:
+    """Columns 11 and 12 of the per-atom array: each atom's own step limit and its kind;
+    the smallest over the atoms is the step of the fix (f_sph[1]) at every thermo step;
+    at level 1 the signal speed sets it (the contact springs' limit is longer)."""
+    deck = tmp_path / "in.limits"
+    deck.write_text(IMPACT.read_text().replace(
+        'if "${restart} > 0"',
+        "dump lim all custom 20 limits.dump id type f_sph[11] f_sph[12]\n"
+        "dump_modify lim format float %.17g\n"
+        'if "${restart} > 0"', 1))
+    result = run_lammps(deck, {"level": 1, "tend": 2e-9, "restart": 0}, cwd=tmp_path)
+    assert result.returncode == 0, result.output[-2000:]
+    table = thermo_tables(result.output)[-1]
+    steps = dict(zip(table["Step"].astype(int), table["f_sph[1]"]))
+    frames = read_dump(tmp_path / "limits.dump")
+    assert len(frames) >= 5
+    for frame in frames:
+        limit, kind = frame["f_sph[11]"], frame["f_sph[12]"]
+        assert np.all(limit > 0.0) and np.all(np.isin(kind, (1, 2, 3, 4)))
+        assert np.min(limit) == pytest.approx(steps[frame.step], rel=1e-14)
+        assert kind[np.argmin(limit)] == 1

@@ -77,9 +77,11 @@ static constexpr double RUNAWAY = 3.0;
 static constexpr int NRESTART = 8;
 static constexpr double RESTART_TAG = -20261219.0;
 
-// columns of the per-atom output array (f_ID[1] ... f_ID[10])
+// columns of the per-atom output array (f_ID[1] ... f_ID[12])
 enum { P_DTEMP, P_WTILDE, P_PRESS, P_SZZ, P_SRR, P_STT, P_SZR, P_VM, P_ENERGY, P_YIELD,
-       NPERATOM };
+       P_DTLIMIT, P_DTKIND, NPERATOM };
+// which of an atom's limits is its step limit (column P_DTKIND)
+enum { LIMIT_NONE, LIMIT_SIGNAL, LIMIT_FORCE, LIMIT_CONTACT, LIMIT_CONDUCTION };
 // elements of the global vector (f_ID[1] ... f_ID[12])
 enum { V_DT, V_TAU1, V_TAU2, V_KINETIC, V_INTERNAL, V_TOTAL, V_HEAT, V_CONDUCTION, V_VISCOUS,
        V_SLIDING, V_STAGES, V_EMBED, V_CONTACT, V_WORK, V_DRIFT, V_TAUC, V_ERODED, V_TORN,
@@ -796,6 +798,7 @@ void FixAxisph::setup(int)
   if (mech) check_contact();
   // a run resumed from a restart file takes the step the file holds (its limits depend on
   // the rates of the step before), unless the file was written before any step was set
+  for (int i = 0; i < atom->nlocal; i++) peratom[i][P_DTLIMIT] = peratom[i][P_DTKIND] = 0.0;
   if (!resumed || !has_step) update_timestep();
   resumed = false;
   if (conduction && conduction->rate_step() == update->ntimestep) check_conduction_step();
@@ -1150,24 +1153,46 @@ void FixAxisph::update_timestep()
   // tau_1 with the signal speed |v| + c plus that of the viscosity (eq. 11); the contacts
   // of an atom, sum_j k_ij (1/m_i + 1/m_j) = omega^2 (a bound of the squared frequency of
   // its contact springs), limit the step to 0.6 of the stability limit 2 / omega
+  // each atom's own limit and its kind go to the per-atom array (the distribution of
+  // the limits: which atoms set the step)
   double local[3] = {big, big, big};
   double **f = atom->f;
+  const bool conduction_limits = !mech || heat_scheme == EXPLICIT;
   for (int i = 0; i < nlocal; i++) {
+    double *limit = peratom[i] + P_DTLIMIT;
+    limit[0] = 0.0;
+    limit[1] = LIMIT_NONE;
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
+    const auto consider = [limit](double dt, int kind) {
+      if (limit[1] == LIMIT_NONE || dt < limit[0]) {
+        limit[0] = dt;
+        limit[1] = kind;
+      }
+    };
     if (mech) {
       const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]);
       const double signal = speed + m.sound_speed(rho[i], temp[i]) + terms[i][T_SIGNAL];
       local[0] = std::min(local[0], h / signal);
+      consider(kappa1 * h / signal, LIMIT_SIGNAL);
       // the force criterion (Monaghan 1992): a particle moves at most a small part of h
       // under its acceleration a within a step, dt <= (FORCE_STEP / kappa1) sqrt(h / a)
       const double accel = sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]) / atom->rmass[i];
-      if (accel > 0.0) local[0] = std::min(local[0], FORCE_STEP / kappa1 * sqrt(h / accel));
+      if (accel > 0.0) {
+        local[0] = std::min(local[0], FORCE_STEP / kappa1 * sqrt(h / accel));
+        consider(FORCE_STEP * sqrt(h / accel), LIMIT_FORCE);
+      }
       const double omega2 = terms[i][T_CONTACT_STIFFNESS];
-      if (omega2 > 0.0) local[2] = std::min(local[2], CONTACT_STEP / sqrt(omega2));
+      if (omega2 > 0.0) {
+        local[2] = std::min(local[2], CONTACT_STEP / sqrt(omega2));
+        consider(CONTACT_STEP / sqrt(omega2), LIMIT_CONTACT);
+      }
     }
-    if (conduction && m.conducts())
-      local[1] = std::min(local[1], h * h * rho[i] * m.cv / m.conductivity);
+    if (conduction && m.conducts()) {
+      const double diffusion = h * h * rho[i] * m.cv / m.conductivity;
+      local[1] = std::min(local[1], diffusion);
+      if (conduction_limits) consider(kappa2 * diffusion, LIMIT_CONDUCTION);
+    }
   }
   double all[3];
   MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MIN, world);
