@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from axisph.dump import read_dump
-from axisph.impact import HEADLINE, SHOWN, key_numbers
+from axisph.impact import HEADLINE, SHOWN, key_numbers, shown
 from axisph.thermo import parse_log
 from common import DOCS, IMPACT_OUTPUT, IMPACT_RUN
 
@@ -41,7 +41,8 @@ def run(level: int, conduction: str, nprocs: int, reanalyze: bool = False) -> di
     # recompute the key numbers from the saved dump and log of an earlier run
     saved = json.loads((out / "key_numbers.json").read_text())
     log = parse_log((out / "log.txt").read_text())
-    saved.update(key_numbers(read_dump(out / "impact.dump"), log).values)
+    saved.update(key_numbers(read_dump(out / "impact.dump"), log,
+                             axis=read_dump(out / "impact.dump.axis")).values)
     (out / "key_numbers.json").write_text(json.dumps(saved, indent=1))
     return saved
 
@@ -65,7 +66,8 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for q in QUANTITIES:
         pts = [(r["wall"], abs(r[q] - finest[q]) / abs(finest[q])) for r in rows[:-1]]
-        ax.loglog([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], "o-", label=q)
+        ax.loglog([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], "o-",
+                  label=shown(q, 0.0)[0])
     ax.set_xlabel(f"wall time (s), {args.np} ranks")
     ax.set_ylabel(f"relative difference to level {finest['level']}")
     ax.set_title("M2 impact: error against run time")
@@ -76,6 +78,13 @@ def main() -> None:
     plt.close(fig)
 
     keys = COLUMNS
+    heads = [{"n": "particles", "wall": f"wall time (s), {args.np} rank(s)"}.get(k)
+             or shown(k, 0.0)[0] for k in keys]
+
+    def cells(r: dict) -> str:
+        return " | ".join(f"{r[k]:.4g}" if k in ("n", "wall") else f"{shown(k, r[k])[1]:.4g}"
+                          for k in keys)
+
     lines = [
         "# Al-on-Ti impact: the resolution ladder",
         "",
@@ -87,21 +96,22 @@ def main() -> None:
         "",
         "## With conduction",
         "",
-        "| level | " + " | ".join(keys) + " |",
+        "| level | " + " | ".join(heads) + " |",
         "|" + "---|" * (len(keys) + 1),
     ]
     for r in rows:
-        lines.append(f"| {r['level']} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |")
+        lines.append(f"| {r['level']} | {cells(r)} |")
     lines += ["", f"Differences to level {finest['level']} (relative):", "",
-              "| level | " + " | ".join(QUANTITIES) + " |", "|" + "---|" * (len(QUANTITIES) + 1)]
+              "| level | " + " | ".join(shown(q, 0.0)[0] for q in QUANTITIES) + " |",
+              "|" + "---|" * (len(QUANTITIES) + 1)]
     for r in rows[:-1]:
         lines.append(f"| {r['level']} | " + " | ".join(
             f"{(r[q] - finest[q]) / abs(finest[q]):+.3f}" for q in QUANTITIES) + " |")
     lines += ["", "![error against run time](figures/impact_error_time.png)", "",
               "## Without conduction (the paper's curve 9)", "",
-              "| level | " + " | ".join(keys) + " |", "|" + "---|" * (len(keys) + 1)]
+              "| level | " + " | ".join(heads) + " |", "|" + "---|" * (len(keys) + 1)]
     for r in nocond:
-        lines.append(f"| {r['level']} | " + " | ".join(f"{r[k]:.4g}" for k in keys) + " |")
+        lines.append(f"| {r['level']} | {cells(r)} |")
     lines.append("")
     args.doc.write_text("\n".join(lines))
     print(f"wrote {args.doc}")

@@ -62,7 +62,7 @@ def impact(work: Path, level: int, eps: float, nprocs: int):
         return {"eps": eps, "failed": res.error or "stopped"}
     log = parse_log(res.output)
     frames = read_dump(run_dir / "impact.dump")
-    numbers = key_numbers(frames, log)
+    numbers = key_numbers(frames, log, axis=read_dump(run_dir / "impact.dump.axis"))
     rows = pairing(frames, log["dx"], 1, support=4.0 * log["dx"])
     return {"eps": eps, "level": level, "wall": res.wall, "rows": rows,
             "numbers": {k: float(numbers[k]) for k in KEYS}}

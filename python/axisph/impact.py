@@ -127,7 +127,10 @@ def _at_40ns(first: Frame, last: Frame, dx: float) -> dict[str, float]:
     out["ti_heating_max_K"] = float(last["d_temp"][ti].max() - t_ti0)
     out["ti_heating_p99_K"] = float(np.percentile(last["d_temp"][ti], 99.0) - t_ti0)
     out["ti_epsp_max"] = float(last["d_epsp"][ti].max())
-    out["height_40ns_um"] = float((last["y"][al_last].max() - last["y"][al_last].min()) * 1e6)
+    # the height of the bell on the axis (the top of the axis column over the lowest Al),
+    # which fragments flung off the rim do not change
+    top = al_last & (last["x"] < 2.0 * dx)
+    out["height_40ns_um"] = float((last["y"][top].max() - last["y"][al_last].min()) * 1e6)
     out["splat_radius_40ns_um"] = float(last["x"][al_last].max() * 1e6)
     # the radius without the fastest edge jet (a few tenths of a percent of the particles
     # leave the rim radially at the finest levels)
@@ -225,7 +228,7 @@ KEY_NUMBERS: dict[str, KeyNumber] = {
     "ti_heating_p99_K": KeyNumber("99th percentile of the Ti heating at 40 ns (K)",
                                   "practically none"),
     "ti_epsp_max": KeyNumber("largest eq. plastic strain in Ti", "practically none"),
-    "height_40ns_um": KeyNumber("particle height at 40 ns (um)", "(bell shape)"),
+    "height_40ns_um": KeyNumber("particle height on the axis at 40 ns (um)", "(bell shape)"),
     "splat_radius_40ns_um": KeyNumber("particle radius at 40 ns (um), largest", ""),
     "splat_radius_p99_40ns_um": KeyNumber("particle radius at 40 ns (um), 99th percentile", ""),
     "jet_particles_40ns": KeyNumber("Al particles beyond the plate rim at 40 ns (edge jet)", ""),
@@ -246,8 +249,9 @@ SHOWN = tuple(k for k, v in KEY_NUMBERS.items() if v.shown)
 # the paper's statement of each key number it reports
 PAPER: dict[str, str] = {k: v.paper for k, v in KEY_NUMBERS.items() if v.paper not in ("", "-")}
 
-# the four numbers that sum up a run: hottest Al at r*, axial stress, shape at 40 ns
-HEADLINE = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_10ns_GPa", "height_40ns_um",
+# the four numbers that sum up a run: hottest Al at r*, axial stress (the mean over the
+# window of the axis dump), shape at 40 ns
+HEADLINE = ("T_max_rstar_20ns_C", "sig_zz_axis_interface_8_12ns_GPa", "height_40ns_um",
             "splat_radius_40ns_um")
 
 
@@ -264,20 +268,26 @@ def paper_gap(key: str, value: float) -> float | None:
     return value / bound - 1.0
 
 
+def shown(key: str, value: float) -> tuple[str, float]:
+    """The definition (with unit) of a key number and its value as the tables show it:
+    shares of the initial kinetic energy in per cent."""
+    meta = KEY_NUMBERS.get(key)
+    label = meta.label if meta else key
+    if key.endswith("_of_KE0"):
+        return label + " (%)", 100.0 * value
+    return label, value
+
+
 def key_table(values: dict[str, float], flag: float = 0.2) -> list[str]:
     """The key numbers as table rows: definition and unit, value (shares in per cent), the
     paper's statement, and a flag where the value differs from the paper's number by more
     than ``flag``."""
     rows = [f"{'quantity':64s} {'axisph':>10s}   paper"]
     for key, value in values.items():
-        meta = KEY_NUMBERS.get(key)
-        label = meta.label if meta else key
-        shown = value
-        if key.endswith("_of_KE0"):
-            label, shown = label + " (%)", 100.0 * value
+        label, display = shown(key, value)
         gap = paper_gap(key, value)
         mark = f"   <- {100 * gap:+.0f} % from the paper" if gap is not None and abs(gap) > flag \
             else ""
-        rows.append(f"{label:64s} {shown:10.4g}   {PAPER.get(key, '')}{mark}")
+        rows.append(f"{label:64s} {display:10.4g}   {PAPER.get(key, '')}{mark}")
     return rows
 
