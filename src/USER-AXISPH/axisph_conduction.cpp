@@ -8,7 +8,6 @@
 #include "comm.h"
 #include "force.h"
 #include "memory.h"
-#include "neigh_list.h"
 #include "update.h"
 
 #include "axisph_contact_heat.h"
@@ -90,7 +89,7 @@ void Conduction::grow(int n)
 
 /* ---------------------------------------------------------------------- */
 
-void Conduction::compute(NeighList *neighbors, const double *fdr, const double *area,
+void Conduction::compute(const PairList *neighbors, const double *fdr, const double *area,
                          const double *wtilde, const double *spread, const double *rho,
                          const double *temp, bool store, Halo &halo)
 {
@@ -107,7 +106,7 @@ void Conduction::compute(NeighList *neighbors, const double *fdr, const double *
   finish(list, wtilde, rho, true, halo);
 }
 
-void Conduction::apply(NeighList *neighbors, const double *wtilde, const double *rho,
+void Conduction::apply(const PairList *neighbors, const double *wtilde, const double *rho,
                        const double *temp, Halo &halo)
 {
   list = neighbors;
@@ -129,7 +128,7 @@ void Conduction::apply(NeighList *neighbors, const double *wtilde, const double 
 ------------------------------------------------------------------------- */
 
 template <bool AXISYM, bool CONSERVE, bool STORE, bool GATE>
-void Conduction::pair_weights(NeighList *list, const double *fdr, const PairArrays &arrays)
+void Conduction::pair_weights(const PairList *list, const double *fdr, const PairArrays &arrays)
 {
   const double *x = atom->x[0];
   const int nall = atom->nlocal + atom->nghost;
@@ -284,7 +283,7 @@ inline void Conduction::geometric_weights(const WeightGeometry &w, double xi, do
 
 /* ---------------------------------------------------------------------- */
 
-void Conduction::apply_stencil(NeighList *list, const double *temp)
+void Conduction::apply_stencil(const PairList *list, const double *temp)
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -318,7 +317,7 @@ void Conduction::apply_stencil(NeighList *list, const double *temp)
    with_rate: the largest rate sum_j |a_ij| of an owned atom, scaled alike
 ------------------------------------------------------------------------- */
 
-void Conduction::finish(NeighList *list, const double *wtilde, const double *rho,
+void Conduction::finish(const PairList *list, const double *wtilde, const double *rho,
                         bool with_rate, Halo &halo)
 {
   const double *const *x = atom->x;

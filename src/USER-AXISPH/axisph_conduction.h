@@ -14,11 +14,11 @@
 #include "pointers.h"
 
 #include "axisph_kernel.h"
+#include "axisph_pair_list.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
-class NeighList;
 
 namespace Axisph {
 class ContactHeat;
@@ -56,11 +56,11 @@ class Conduction : protected Pointers {
   // (owned and ghost atoms, like the area S and the Shepard sum W~; fdr: (dw/dr)/r of
   // each listed pair); a gated interface pair conducts if both particles have touching
   // particles of their own body within the support, spread > 0; store: keep the weights
-  void compute(NeighList *list, const double *fdr, const double *area, const double *wtilde,
+  void compute(const PairList *list, const double *fdr, const double *area, const double *wtilde,
                const double *spread, const double *rho, const double *temp, bool store,
                Halo &halo);
   // the rates at the temperatures temp with the stored weights
-  void apply(NeighList *list, const double *wtilde, const double *rho, const double *temp,
+  void apply(const PairList *list, const double *wtilde, const double *rho, const double *temp,
              Halo &halo);
   // dT/dt of owned atoms, from the last compute or apply
   const double *rate() const { return dtemp; }
@@ -99,7 +99,7 @@ class Conduction : protected Pointers {
   double *dtemp = nullptr;    // dT/dt of owned atoms
   bigint last_compute = -1;
   std::vector<double> stencil;    // pair weights (a_ij, a_ji) in neighbour-list order
-  NeighList *list = nullptr;      // the list of the last compute
+  const PairList *list = nullptr;    // the pairs of the last compute
   double rate_local = 0.0;        // largest scaled sum of |a_ij| of an owned atom
   tagint rate_tag = 0;
   std::vector<double> t0, l0, yprev, ycur;    // stages of owned atoms
@@ -114,7 +114,7 @@ class Conduction : protected Pointers {
     const double *area, *wtilde, *spread, *temp;
   };
   template <bool AXISYM, bool CONSERVE, bool STORE, bool GATE>
-  void pair_weights(NeighList *list, const double *fdr, const PairArrays &arrays);
+  void pair_weights(const PairList *list, const double *fdr, const PairArrays &arrays);
   template <bool AXISYM, bool CONSERVE, bool STORE, bool GATE, bool GENERAL>
   void atom_weights(int i, const PairArrays &in);
   // what the weight of a pair needs besides its geometry: the kernel, eta h^2, -2 / moment
@@ -125,8 +125,8 @@ class Conduction : protected Pointers {
   template <bool AXISYM, bool CONSERVE, bool GENERAL>
   static void geometric_weights(const WeightGeometry &w, double xi, double xj, double delx,
                                 double dely, double rsq, double fd, double &gi, double &gj);
-  void apply_stencil(NeighList *list, const double *temp);
-  void finish(NeighList *list, const double *wtilde, const double *rho, bool with_rate,
+  void apply_stencil(const PairList *list, const double *temp);
+  void finish(const PairList *list, const double *wtilde, const double *rho, bool with_rate,
               Halo &halo);
 };
 

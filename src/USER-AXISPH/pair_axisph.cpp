@@ -873,10 +873,13 @@ void PairAxisph::kernel_sums()
   }
   contact_pairs.clear();
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  // the pairs within the support, which all passes of the step use
+  packed.build(list, x[0], kernel.cutsq, nlocal);
+  const Axisph::PairList &pairs = packed.pairs();
+  const int inum = pairs.inum;
+  const int *ilist = pairs.ilist;
+  const int *numneigh = pairs.numneigh;
+  int **firstneigh = pairs.firstneigh;
   const double w0 = kernel.value(0.0);
 
   bigint npairs = 0;
@@ -1272,8 +1275,8 @@ void PairAxisph::update_pairdata()
 void PairAxisph::strain_rates()
 {
   update_pairdata();
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
+  const int inum = packed.pairs().inum;
+  const int *ilist = packed.pairs().ilist;
   const bool conserve = (momentum_form == CONSERVATIVE);
   if (conserve) {
     for (int ii = 0; ii < inum; ii++) {
@@ -1352,12 +1355,12 @@ void PairAxisph::conduction_rates()
   const double *temp = fix->temperature();
   const double *wtilde = fix->shepard_sum();
   if (weights_step != update->ntimestep && static_positions) {
-    conduction->apply(list, wtilde, rho, temp, halo);
+    conduction->apply(&packed.pairs(), wtilde, rho, temp, halo);
     return;
   }
   const bool store = static_positions || fix->super_stepping();
-  conduction->compute(list, geometry.data(), vol, wtilde, gated ? spread : nullptr, rho,
-                      temp, store, halo);
+  conduction->compute(&packed.pairs(), geometry.data(), vol, wtilde, gated ? spread : nullptr,
+                      rho, temp, store, halo);
 }
 
 /* ----------------------------------------------------------------------
@@ -1703,10 +1706,11 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double cut = kernel.cut, cutsq_k = kernel.cutsq;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const Axisph::PairList &pairs = packed.pairs();
+  const int inum = pairs.inum;
+  const int *ilist = pairs.ilist;
+  const int *numneigh = pairs.numneigh;
+  int **firstneigh = pairs.firstneigh;
 
   const double *geom = geometry.data();
   const PassData pass = pass_data();
@@ -1831,8 +1835,8 @@ void PairAxisph::finish_forces()
   const double *srr = fix->stress_rr();
   double **terms = fix->step_terms();
   double **fpair = fix->pair_force();
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
+  const int inum = packed.pairs().inum;
+  const int *ilist = packed.pairs().ilist;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -1862,5 +1866,5 @@ double PairAxisph::memory_usage()
 {
   const double per_atom = 1.0 + NACC + NSHEP + (mech_flag ? 1.0 + NSUM + 3.0 + NPD : 0.0);
   return (per_atom * nmax + (double) geometry.capacity()) * sizeof(double) +
-      (double) contact_pairs.capacity() * sizeof(ContactPair);
+      (double) contact_pairs.capacity() * sizeof(ContactPair) + packed.memory_usage();
 }

@@ -17,6 +17,7 @@ PairStyle(axisph,PairAxisph);
 #include "axisph_halo.h"
 #include "axisph_kernel.h"
 #include "axisph_material.h"
+#include "axisph_pair_list.h"
 #include "axisph_viscosity.h"
 
 #include <memory>
@@ -101,7 +102,8 @@ class PairAxisph : public Pair {
   double *press;      // pressure
   double **rart;      // artificial stress (zz, rr, zr)
   double **pairdata;  // per-atom data of the momentum pair loop (PD_*)
-  std::vector<double> geometry;    // (dw/dr)/r of each listed pair, 0 beyond the support
+  Axisph::PackedPairs packed;      // the listed pairs within the support, built by kernel_sums
+  std::vector<double> geometry;    // (dw/dr)/r of each packed pair
   // pairs of different bodies in the neighbour list, with their index into geometry
   struct ContactPair {
     int i, j;
