@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 from axisph.materials import pair_coeff_keywords
+from axisph.thermo import thermo
 from conftest import preamble, run_text
 
 
@@ -267,3 +268,24 @@ def test_eta_zero_conducts_with_finite_temperatures(tmp_path: Path, geometry: st
     tmax, heat = float(line[1]), float(line[2])
     assert 293.15 < tmax < 393.0
     assert heat == pytest.approx(1.0, abs=1e-9)
+
+
+def test_a_lone_particle_on_another_body_is_not_embedded(tmp_path: Path) -> None:
+    """A particle of body 2 in the top row of body 1 between two of its atoms (a jet
+    particle flung onto the plate: its own body gives only its own term) is not inside body
+    1: the other body gives it 0.67 of a full kernel sum, below the embed limit, though 0.85
+    of its own total (what the check measured before); one spacing below the surface it is
+    inside and the run stops."""
+    head = preamble("0.4e-6", (0, 8, 0, 12), types=2, skin="0.08e-6", origin="0.5 0.5 0",
+                    atoms="region plate block 0 8 0 8 -0.5 0.5\ncreate_atoms 1 region plate")
+    run = ("group lone type 2\ncompute w lone reduce max f_sph[2]\n"
+           "thermo_style custom step f_sph[12] c_w\nthermo_modify format float %.6g\nrun 0\n")
+    surface = run_text(head + "create_atoms 2 single 1.6e-6 3.0e-6 0 units box\n" + FIX
+                       + PAIR + MAT.format(extra="") + run, tmp_path, name="in.surface")
+    assert surface.returncode == 0, surface.output[-1500:]
+    table = thermo(surface.output, ["f_sph[12]", "c_w"])
+    part, total = table["f_sph[12]"][-1], table["c_w"][-1]
+    assert 0.5 < part < 0.85 < part / total
+    inside = run_text(head + "create_atoms 2 single 1.6e-6 2.6e-6 0 units box\n" + FIX
+                      + PAIR + MAT.format(extra="") + run, tmp_path, name="in.inside")
+    assert "is inside another body at step 0" in inside.output
