@@ -1006,10 +1006,11 @@ void FixAxisph::check_box()
    an atom that passed into another body gets from that body nearly a full
    kernel sum (all but its own term w(0) S: 0.89 at h = 2 spacings); at an
    interface the other bodies give about one half. The part of the sum is
-   measured against a full sum, not against the atom's own total: a lone
-   particle flung off a body onto another (a jet particle skimming over the
-   plate) has little more than its own term from its body, so its share of
-   its total is high although the other body fills only half its support
+   measured against the atom's own total where that is a full sum or more
+   (compressed), against a full sum (1) where it is less: a lone particle
+   flung off a body onto another (a jet particle skimming over the plate)
+   has little more than its own term from its body, so its share of its
+   total is high although the other body fills only half its support
 ------------------------------------------------------------------------- */
 
 void FixAxisph::check_contact()
@@ -1022,7 +1023,7 @@ void FixAxisph::check_contact()
   } in{0.0, comm->me}, out{0.0, 0};
   tagint worst = 0;
   for (int i = 0; i < nlocal; i++) {
-    const double share = wtilde[i] - wbody[i];
+    const double share = (wtilde[i] - wbody[i]) / std::max(wtilde[i], 1.0);
     if (share > in.value) {
       in.value = share;
       worst = tag[i];
@@ -1034,8 +1035,9 @@ void FixAxisph::check_contact()
   MPI_Bcast(&worst, 1, MPI_LMP_TAGINT, out.rank, world);
   error->all(FLERR,
              "Fix axisph: atom {} is inside another body at step {} (t = {:.6g}): the other "
-             "bodies give it {:.3g} of a full kernel sum (embed limit {}; about 0.5 at an "
-             "interface, 0.89 inside another body); the bodies pass through each "
+             "bodies give it {:.3g} of its kernel sum or of a full one, whichever is larger "
+             "(embed limit {}; about 0.5 at an interface, 0.89 inside another body); the "
+             "bodies pass through each "
              "other: the contact is too soft for this impact (raise the stiffness of pair_coeff "
              "I J contact), the step too long (lower kappa1, now {}), or, next to the axis, "
              "particles converge on it",
