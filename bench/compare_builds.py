@@ -6,7 +6,7 @@
 Builds COMMIT (a git worktree in a temporary folder) and the working tree with CMake
 (Release, the same options as pip install), then runs, alternating between the two
 builds, the cold-spray impact (in.impact at the level given, 2 ns after contact, without
-and with the artificial stress) and the lattice scenes of bench/performance.py (full physics
+and without the artificial stress) and the lattice scenes of bench/performance.py (full physics
 and heat only), all on --np ranks.
 Prints the best loop time of each scene and build and their ratio (and writes them to
 FILE; docs/data/compare-builds*.json are shown on docs/performance.md); the machine's noise
@@ -23,7 +23,7 @@ from pathlib import Path
 
 from axisph.runner import run_lammps
 from common import IMPACT, ROOT, SHORT_IMPACT, build, build_commit, checked
-from performance import AXISPH_HEAT, AXISPH_MECH
+from performance import axisph_heat, axisph_mech
 
 
 def loop_time(deck: Path, variables: dict, build_dir: Path, nprocs: int, cwd: Path) -> float:
@@ -50,11 +50,10 @@ def main() -> None:
         impact = dict(SHORT_IMPACT, level=args.level)
         scenes = {
             f"impact level {args.level}, 2 ns": (IMPACT, impact),
-            f"impact level {args.level}, 2 ns, artstress 0.3": (
-                IMPACT, dict(impact, artstress=0.3)),
-            f"lattice {args.n}^2, full physics": (
-                AXISPH_MECH.format(n=args.n, steps=100, cond=209), {}),
-            f"lattice {args.n}^2, heat only": (AXISPH_HEAT.format(n=args.n, steps=100), {}),
+            f"impact level {args.level}, 2 ns, artstress 0": (
+                IMPACT, dict(impact, artstress=0)),
+            f"lattice {args.n}^2, full physics": (axisph_mech(args.n, 100, True), {}),
+            f"lattice {args.n}^2, heat only": (axisph_heat(args.n, 100), {}),
         }
         # each scene in a folder of its own per build, runs alternating between the builds
         runs = {}
