@@ -16,23 +16,24 @@ void PackedPairs::build(const NeighList *list, const double *x, double cutsq, in
   const int *ilist = list->ilist;
   counts.assign(nmax, 0);
   first.assign(nmax, nullptr);
-  offsets.resize(inum);
+  // room for every listed pair, so that the partners do not move while they are packed
+  std::size_t listed = 0;
+  for (int ii = 0; ii < inum; ii++) listed += list->numneigh[ilist[ii]];
   partners.clear();
+  partners.reserve(listed);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     const double xi = x[3 * i], yi = x[3 * i + 1];
-    offsets[ii] = partners.size();
+    first[i] = partners.data() + partners.size();
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
       if (dr * dr + dz * dz < cutsq) partners.push_back(jlist[jj]);
     }
-    counts[i] = static_cast<int>(partners.size() - offsets[ii]);
+    counts[i] = static_cast<int>(partners.data() + partners.size() - first[i]);
   }
-  // the partners are in place: now their addresses are fixed
-  for (int ii = 0; ii < inum; ii++) first[ilist[ii]] = partners.data() + offsets[ii];
   view.inum = inum;
   view.ilist = list->ilist;
   view.numneigh = counts.data();
@@ -42,6 +43,5 @@ void PackedPairs::build(const NeighList *list, const double *x, double cutsq, in
 double PackedPairs::memory_usage() const
 {
   return static_cast<double>(partners.capacity() + counts.capacity()) * sizeof(int) +
-      static_cast<double>(first.capacity()) * sizeof(int *) +
-      static_cast<double>(offsets.capacity()) * sizeof(std::size_t);
+      static_cast<double>(first.capacity()) * sizeof(int *);
 }

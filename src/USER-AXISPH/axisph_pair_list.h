@@ -36,7 +36,6 @@ class PackedPairs {
  private:
   std::vector<int> partners, counts;
   std::vector<int *> first;
-  std::vector<std::size_t> offsets;
   PairList view;
 };
 

@@ -1145,6 +1145,15 @@ void FixAxisph::check_conduction_step()
    tau = min(tau_1, tau_2) of paper eq. 11, capped by dtmax
 ------------------------------------------------------------------------- */
 
+// the limit dt of kind into limit = (its step, its kind) if it is the first or shorter
+static void keep_shorter(double *limit, double dt, int kind)
+{
+  if (limit[1] == LIMIT_NONE || dt < limit[0]) {
+    limit[0] = dt;
+    limit[1] = kind;
+  }
+}
+
 void FixAxisph::update_timestep()
 {
   double *rho = density();
@@ -1169,34 +1178,30 @@ void FixAxisph::update_timestep()
     limit[1] = LIMIT_NONE;
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
-    const auto consider = [limit](double dt, int kind) {
-      if (limit[1] == LIMIT_NONE || dt < limit[0]) {
-        limit[0] = dt;
-        limit[1] = kind;
-      }
-    };
     if (mech) {
       const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]);
       const double signal = speed + m.sound_speed(rho[i], temp[i]) + terms[i][T_SIGNAL];
       local[0] = std::min(local[0], h / signal);
-      consider(kappa1 * h / signal, LIMIT_SIGNAL);
+      keep_shorter(limit, kappa1 * h / signal, LIMIT_SIGNAL);
       // the force criterion (Monaghan 1992): a particle moves at most a small part of h
       // under its acceleration a within a step, dt <= (FORCE_STEP / kappa1) sqrt(h / a)
       const double accel = sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]) / atom->rmass[i];
       if (accel > 0.0) {
-        local[0] = std::min(local[0], FORCE_STEP / kappa1 * sqrt(h / accel));
-        consider(FORCE_STEP * sqrt(h / accel), LIMIT_FORCE);
+        const double root = sqrt(h / accel);
+        local[0] = std::min(local[0], FORCE_STEP / kappa1 * root);
+        keep_shorter(limit, FORCE_STEP * root, LIMIT_FORCE);
       }
       const double omega2 = terms[i][T_CONTACT_STIFFNESS];
       if (omega2 > 0.0) {
-        local[2] = std::min(local[2], CONTACT_STEP / sqrt(omega2));
-        consider(CONTACT_STEP / sqrt(omega2), LIMIT_CONTACT);
+        const double springs = CONTACT_STEP / sqrt(omega2);
+        local[2] = std::min(local[2], springs);
+        keep_shorter(limit, springs, LIMIT_CONTACT);
       }
     }
     if (conduction && m.conducts()) {
       const double diffusion = h * h * rho[i] * m.cv / m.conductivity;
       local[1] = std::min(local[1], diffusion);
-      if (conduction_limits) consider(kappa2 * diffusion, LIMIT_CONDUCTION);
+      if (conduction_limits) keep_shorter(limit, kappa2 * diffusion, LIMIT_CONDUCTION);
     }
   }
   double all[3];
