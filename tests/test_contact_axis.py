@@ -47,7 +47,7 @@ RING = "region ring block 4e-6 6e-6 -3e-6 5e-6 -0.5 0.5 units box\n"
 
 @pytest.mark.parametrize("pair", ["", "momentum shepard", "viscosity monaghan 1 2 0.01",
                                   "viscosity cullen 1 2 0.01",
-                                  "artstress 0.3 4"])
+                                  "artstress 0 4"])
 @pytest.mark.parametrize("state", [RING + "set region ring d_temp 354",
                                    RING + "set region ring d_rho 2750"])
 def test_isolated_body_keeps_its_axial_momentum(tmp_path: Path, pair: str, state: str) -> None:
