@@ -86,9 +86,9 @@ enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_FLO
        SUM_SLIDE, SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, NSUM };
 // columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
 // form), the gradient corrections L and U, sound speed, density, area, radius, viscosity
-// switch, Shepard sum W of the own body, pressure, temperature and specific heat c_v
+// switch, Shepard sum W of the own body, pressure and temperature
 enum { PD_SZZ, PD_SRR, PD_SZR, PD_LRR, PD_LZZ, PD_LRZ, PD_URR, PD_UZZ, PD_URZ, PD_C, PD_RHO,
-       PD_VOL, PD_R, PD_F, PD_W, PD_P, PD_T, PD_CV, NPD };
+       PD_VOL, PD_R, PD_F, PD_W, PD_P, PD_T, NPD };
 // wacc and msum share their rows (msum is filled from wacc once wacc is no longer needed):
 // rows of NWORK values
 static constexpr int NWORK = NACC;
@@ -582,6 +582,12 @@ void PairAxisph::setup_pairs_of_types()
   gated = 0;
   for (int i = 1; i <= n; i++)
     for (int j = 1; j <= n; j++) gated |= gated_pairs[i][j];
+  // the artificial conductivity of two types: the harmonic mean of their specific heats (of
+  // one material its c_v, so that the flow is that of u = c_v T)
+  flow_coeff.assign(n + 1, std::vector<double>(n + 1, 0.0));
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++)
+      flow_coeff[i][j] = alpha_u * 2.0 * mat[i].cv * mat[j].cv / (mat[i].cv + mat[j].cv);
   // the stiffness kappa of each type in penalty contact, and the overlap threshold
   kappa.assign(n + 1, 0.0);
   for (int i = 1; i <= n; i++)
@@ -1103,7 +1109,7 @@ struct MomentTerms {
    fdr_of (dw/dr)/r of each listed pair; ncontact counts the pairs with
    other bodies within the support
    GENERAL: with mirror images (i within the support of the axis)
-   else without branches, so that the compiler vectorises the loop: a
+   else without branches (vectorisable where the target scatters): a
      listed pair beyond the support has w = dw/dr = 0 and adds zeros
    GATE: the touching partners of other bodies and the kernel sum of the own
      body's particles that touched another body at the last evaluation
@@ -1284,7 +1290,6 @@ void PairAxisph::update_pairdata()
     row[PD_R] = x[i][0];
     row[PD_P] = press[i];
     row[PD_T] = temp[i];
-    row[PD_CV] = m.cv;
   }
   if (art_eps == 0.0) return;
 
@@ -1539,21 +1544,18 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
 
 // the heat per unit areas that flows from b to a by the artificial conductivity of
 // Price (J. Comput. Phys. 227, 10040, 2008), alpha_u rbar rhobar v_sig cbar (T_b - T_a)
-// |dw/dr|, with v_sig = sqrt(|p_a - p_b| / rhobar), the harmonic mean cbar of the specific
-// heats (of one material: its c_v, so that the flow is that of u = c_v T) and the pair's
-// mean radius rbar in the axisymmetric form: antisymmetric, so heat is conserved
+// |dw/dr|, with v_sig = sqrt(|p_a - p_b| / rhobar), coeff = alpha_u cbar of the two types
+// (flow_coeff) and the pair's mean radius rbar in the axisymmetric form: antisymmetric, so
+// heat is conserved; rhobar v_sig |r| as one root
 template <bool AXISYM>
-inline double artificial_flow(const double *pd, int a, int b, double dr, double dz, double fdr,
-                              double alpha_u)
+inline double artificial_flow(const double *pd, int a, int b, double rsq, double fdr,
+                              double coeff)
 {
   const int pa = NPD * a, pb = NPD * b;
   const double rhobar = 0.5 * (pd[pa + PD_RHO] + pd[pb + PD_RHO]);
-  const double vsig = sqrt(fabs(pd[pa + PD_P] - pd[pb + PD_P]) / rhobar);
+  const double root = sqrt(fabs(pd[pa + PD_P] - pd[pb + PD_P]) * rhobar * rsq);
   const double rbar = AXISYM ? 0.5 * (pd[pa + PD_R] + pd[pb + PD_R]) : 1.0;
-  const double ca = pd[pa + PD_CV], cb = pd[pb + PD_CV];
-  const double cbar = 2.0 * ca * cb / (ca + cb);
-  return alpha_u * rbar * rhobar * vsig * cbar * (pd[pa + PD_T] - pd[pb + PD_T]) * fdr *
-      sqrt(dr * dr + dz * dz);
+  return coeff * rbar * root * (pd[pa + PD_T] - pd[pb + PD_T]) * fdr;
 }
 
 // f^n of the artificial stress for an integer exponent 1 <= n <= MAX_ART_POWER, without
@@ -1599,7 +1601,8 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   if (is_contact && !ContactStress::acts(dr, dz, t.fr, t.fz)) return;
   // within a body, between particles (not images)
   const double flow = (FORCES && !is_contact && !image && pass.alpha_u > 0.0)
-      ? artificial_flow<AXISYM>(pd, a, b, dr, dz, fdr, pass.alpha_u)
+      ? artificial_flow<AXISYM>(pd, a, b, dr * dr + dz * dz, fdr,
+                                flow_coeff[atom->type[a]][atom->type[b]])
       : 0.0;
 
   double kvr = dvr, kvz = dvz, slide = 0.0;
@@ -1835,9 +1838,10 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
 /* ----------------------------------------------------------------------
    the momentum sums of atom i with the atoms of its own body (direct pairs;
    ART: with the artificial stress; SPLIT: with corrections U that differ
-   from L; FLOW: with the artificial conductivity), added to both atoms, without branches, so that the compiler
-   vectorises the loop; a listed pair beyond the support or with another body
-   gets a zero kernel gradient and adds zeros
+   from L; FLOW: with the artificial conductivity), added to both atoms,
+   without branches, so that a compiler can vectorise the loop on a target
+   with scatter stores (AVX-512; docs/performance.md); a listed pair beyond
+   the support or with another body gets a zero kernel gradient and adds zeros
 ------------------------------------------------------------------------- */
 
 template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW>
@@ -1847,6 +1851,7 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const double *v = atom->v[0];
   const int *type = atom->type;
   const int *contact_i = contact[type[i]];
+  const double *flow_i = flow_coeff[type[i]].data();
   const double *pd = pairdata[0];
   const double *art = ART ? rart[0] : nullptr;
   double *sums = msum[0];
@@ -1864,7 +1869,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const int j = jlist[jj] & NEIGHMASK;
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
     const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
-    const double fdr = contact_i[type[j]] ? 0.0 : fdr_of[jj];
+    const int jtype = type[j];
+    const double fdr = contact_i[jtype] ? 0.0 : fdr_of[jj];
     // the pair factor f^n of the artificial stress, f = w / w(dx); zero beyond the support
     const double fn = ART ? art_power(kern.eval(sqrt(dr * dr + dz * dz)).w * winv, npow) : 0.0;
     const PairTerms t = pair_terms<AXISYM, CONSERVE, false, ART, SPLIT>(
@@ -1874,7 +1880,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     fr += vb * t.fr;
     heat += vb * t.heat;
     if (ART) work += vb * t.art;
-    const double flow = FLOW ? artificial_flow<AXISYM>(pd, i, j, dr, dz, fdr, alpha_u) : 0.0;
+    const double flow =
+        FLOW ? artificial_flow<AXISYM>(pd, i, j, dr * dr + dz * dz, fdr, flow_i[jtype]) : 0.0;
     if (FLOW) gain += vb * flow;
     const double so = (j < nown) ? va : 0.0;
     const int row = NWORK * j;

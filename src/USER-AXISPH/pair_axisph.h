@@ -77,6 +77,8 @@ class PairAxisph : public Pair {
   std::vector<std::vector<std::shared_ptr<Axisph::ContactForce>>> contact_force;
   std::vector<std::vector<const Axisph::ContactPenalty *>> penalty;    // or nullptr
   std::vector<double> kappa;    // penalty stiffness of each type
+  // alpha_u times the harmonic mean of the specific heats of two types (artificial conductivity)
+  std::vector<std::vector<double>> flow_coeff;
   double touch_threshold;       // share phi_c of other bodies in the kernel sum of contact
 
   // derived in init_style
