@@ -30,6 +30,26 @@ def test_deck_only_writes_a_wall_based_plate(tmp_path: Path, capsys) -> None:
     assert "wrote" in capsys.readouterr().out
 
 
+def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None:
+    deck = CU_ON_AL.deck()
+    coeffs = [line for line in deck.splitlines() if line.startswith("pair_coeff  ")]
+    own = [line for line in coeffs if line.split()[1] == line.split()[2]]
+    assert len(own) == 2 and all(line.endswith(" pmin -2000000000.0 0.1") for line in own)
+    assert "outside remove" in deck and "lost ignore" in deck
+    plain = Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, tension="none",
+                  outside="stop").deck()
+    assert " pmin " not in plain and "outside stop" in plain and "lost ignore" not in plain
+    out = tmp_path / "plain"
+    assert main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9", "--tension", "none",
+                 "--outside", "stop", "--out", str(out), "--deck-only"]) == 0
+    assert (out / "in.scene").read_text() == plain
+    with pytest.raises(ValueError, match="tension"):
+        Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, tension="spall")
+    with pytest.raises(ValueError, match="pmin"):
+        Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, pmin=1e9)
+
+
 def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:
     code = main(["impact", "--particle", "Unobtainium", "--substrate", "wall", "--diameter",
                  "1e-5", "--velocity", "100", "--cells", "10", "--time", "1e-9", "--out",

@@ -18,7 +18,7 @@ from pathlib import Path
 from . import materials
 from .dump import read_dump, trim_dump
 from .fields import QUANTITIES, field_figure, write_vtu_series
-from .scene import ALIASES, Particle, Plate, Scene, Wall, key_table
+from .scene import ALIASES, PMIN, Particle, Plate, Scene, Wall, key_table
 
 
 def _impact_parser(sub: argparse._SubParsersAction) -> None:
@@ -49,6 +49,14 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--plate-radius", type=float, help="(m; default 1.25 diameters)")
     p.add_argument("--plate-thickness", type=float, help="(m; default 0.5 diameters)")
     p.add_argument("--no-conduction", action="store_true", help="switch heat conduction off")
+    p.add_argument("--tension", choices=["cutoff", "none"], default="cutoff",
+                   help="cutoff (default): both materials cavitate below --pmin, a numerical "
+                        "regularisation of tearing jets; none: any tension")
+    p.add_argument("--pmin", type=float, default=PMIN,
+                   help=f"tensile cutoff (Pa; default {PMIN:g})")
+    p.add_argument("--outside", choices=["remove", "stop"], default="remove",
+                   help="a fragment leaving the box is removed and counted (default) or stops "
+                        "the run")
     p.add_argument("--pair-style", default="", help="extra pair_style axisph keywords")
     p.add_argument("--fix", default="", help="extra fix axisph keywords")
     p.add_argument("--np", type=int, default=1, help="MPI ranks")
@@ -69,7 +77,8 @@ def scene_of(args: argparse.Namespace) -> Scene:
     dx = args.dx if args.dx else args.diameter / args.cells
     return Scene(particle, target, dx, args.time, conduction=not args.no_conduction,
                  dump_every=args.dump_every, pair_style=args.pair_style,
-                 fix_keywords=args.fix)
+                 fix_keywords=args.fix, tension=args.tension, pmin=args.pmin,
+                 outside=args.outside)
 
 
 def _impact(args: argparse.Namespace) -> int:

@@ -96,10 +96,21 @@ class Wall:
     """A rigid frictionless wall (fix axisph/wall) as the target."""
 
 
+# the numerical tensile cutoff of in.impact: below pmin (Pa) a material cavitates and its
+# tension falls to 0 as the voids grow to ``voids`` of the matrix (pair_coeff ... pmin)
+PMIN, VOIDS = -2.0e9, 0.1
+
+
 @dataclass
 class Scene:
     """A particle hitting a plate or a wall, at spacing ``dx``, for ``time`` after the first
-    contact; dumps every ``dump_every`` (default a quarter of ``time``)."""
+    contact; dumps every ``dump_every`` (default a quarter of ``time``).
+
+    ``tension``: "cutoff" (default, as in.impact) lets both materials cavitate below
+    ``pmin`` (a numerical regularisation of the jet's tearing, not a spall strength);
+    "none" gives them any tension. ``outside``: "remove" (default) removes and counts the
+    fragments that leave the box (their energy stays in the balance), "stop" stops the run.
+    """
 
     particle: Particle
     target: Plate | Wall
@@ -109,6 +120,19 @@ class Scene:
     dump_every: float | None = None
     pair_style: str = ""
     fix_keywords: str = ""
+    tension: str = "cutoff"
+    pmin: float = PMIN
+    voids: float = VOIDS
+    outside: str = "remove"
+
+    def __post_init__(self) -> None:
+        if self.tension not in ("cutoff", "none"):
+            raise ValueError(f"tension must be cutoff or none, got {self.tension!r}")
+        if self.outside not in ("remove", "stop"):
+            raise ValueError(f"outside must be remove or stop, got {self.outside!r}")
+        if self.tension == "cutoff" and not (self.pmin <= 0.0 and self.voids > 0.0):
+            raise ValueError(f"the tensile cutoff needs pmin <= 0 and voids > 0, got pmin "
+                             f"{self.pmin!r}, voids {self.voids!r}")
 
     @classmethod
     def with_resolution(cls, particle: Particle, target: Plate | Wall, cells: int,
@@ -198,7 +222,7 @@ group       target type 2
 neighbor    $(0.4*v_dx) bin   # skin 0.4 dx: a list lasts several steps
 neigh_modify every 1 delay 0 check yes
 
-fix         sph all axisph axisymmetric ${{dx}} {fix_keywords}
+fix         sph all axisph axisymmetric ${{dx}} outside {outside} {fix_keywords}
 pair_style  axisph {pair_style}
 # {particle_name}
 pair_coeff  1 1 {particle_coeff}
@@ -221,7 +245,7 @@ compute     kepart particle reduce sum c_kep
 variable    ke_particle equal 2*PI*c_kepart
 thermo_style custom step time f_sph[1] f_sph[4] f_sph[6] f_sph[9] f_sph[15] f_sph[17] &
             c_tmax v_ke_particle
-thermo_modify format float %.10g flush yes
+thermo_modify format float %.10g flush yes{lost}
 thermo      {nthermo}
 print       "axisph scene: dx ${{dx}} particle $(count(particle)) target $(count(target)) t0 $(v_gap/v_v)"
 
@@ -257,6 +281,7 @@ def _deck(scene: Scene) -> str:
     plate = scene.plate
     conduction = scene.conduction
     pmat = materials.load(p.material)
+    cutoff = (f" pmin {scene.pmin!r} {scene.voids!r}" if scene.tension == "cutoff" else "")
     if plate:
         pr, pt = scene.plate_size()
         tmat = materials.load(plate.material)
@@ -267,14 +292,14 @@ def _deck(scene: Scene) -> str:
         width = max(pr, 2.5 * p.diameter)
         ylo, wall_at = f"-{rows}", "EDGE"
         target_name = tmat.description
-        target_coeff = materials.pair_coeff_keywords(tmat, conduction=conduction)
+        target_coeff = materials.pair_coeff_keywords(tmat, conduction=conduction) + cutoff
     else:
         # the wall at z = 0 under an empty target type (the same material as the particle)
         target_atoms, target_temperature = "", ""
         width = 2.5 * p.diameter if p.shape == "sphere" else 3.0 * p.diameter
         ylo, wall_at = "-4", "0.0"
         target_name = "(no target atoms: the particle hits the rigid wall at z = 0)"
-        target_coeff = materials.pair_coeff_keywords(pmat, conduction=conduction)
+        target_coeff = materials.pair_coeff_keywords(pmat, conduction=conduction) + cutoff
     top = gap + p.height + 0.25 * p.height + 8 * dx
     tdump = scene.dump_every or scene.time / 4.0
     steps_per_line = 20 if (width / dx) * (top / dx) < 2e5 else 50
@@ -286,10 +311,11 @@ def _deck(scene: Scene) -> str:
         xcells=math.ceil(width / dx) + 4, ylo=ylo, ycells=math.ceil(top / dx),
         particle_region=region, target_atoms=target_atoms, fix_keywords=scene.fix_keywords,
         pair_style=scene.pair_style, particle_name=pmat.description,
-        particle_coeff=materials.pair_coeff_keywords(pmat, conduction=conduction),
+        particle_coeff=materials.pair_coeff_keywords(pmat, conduction=conduction) + cutoff,
         target_name=target_name, target_coeff=target_coeff, t_particle=p.temperature,
         target_temperature=target_temperature, wall_at=wall_at,
-        nthermo=steps_per_line)
+        nthermo=steps_per_line, outside=scene.outside,
+        lost=" lost ignore" if scene.outside == "remove" else "")
 
 
 class _Progress:
@@ -346,6 +372,9 @@ def _number(word: str) -> bool:
 
 ENERGY = re.compile(r"Fix axisph energy: change (\S+) less work of other forces (\S+) = drift "
                     r"(\S+)")
+REMOVED = re.compile(r"Fix axisph: (\d+) atoms left the box in this run and were removed "
+                     r"\(outside remove\): mass (\S+), kinetic energy (\S+), total energy "
+                     r"(\S+?),? \(")
 
 
 def summarise(scene: Scene, output: str, dump: Path, wall: float) -> dict:
@@ -381,6 +410,11 @@ def summarise(scene: Scene, output: str, dump: Path, wall: float) -> dict:
                                else float(after["f_sph[15]"][-1]))
     summary["viscous_heat_of_KE0"] = float((after["f_sph[9]"][-1] - after["f_sph[9]"][0]) / ke0)
     summary["eroded_particles"] = int(after["f_sph[17]"][-1])
+    # fragments that left the box (outside remove), counted over the contact run; their
+    # energy is in the balance of energy_error
+    removed = REMOVED.findall(output.split("axisph scene: contact", 1)[1])
+    summary["removed_particles"] = int(removed[-1][0]) if removed else 0
+    summary["removed_energy_of_KE0"] = float(removed[-1][3]) / ke0 if removed else 0.0
     kp = after["v_ke_particle"]
     moving = np.nonzero(kp > 0.02 * kp[0])[0]
     summary["flow_stops_s"] = (float(after["Time"][moving[-1]])
@@ -450,6 +484,10 @@ def key_table(summary: dict) -> str:
     if "energy_error" in summary:
         lines.append(f"energy error: {100 * summary['energy_error']:.3f} % of the kinetic "
                      "energy at contact")
+    if summary.get("removed_particles"):
+        lines.append(f"fragments that left the box and were removed: "
+                     f"{summary['removed_particles']} "
+                     f"({100 * summary['removed_energy_of_KE0']:.3f} % of that energy)")
     if "viscous_heat_of_KE0" in summary:
         lines.append(f"heat of the artificial viscosity: "
                      f"{100 * summary['viscous_heat_of_KE0']:.1f} % of it")
