@@ -252,7 +252,7 @@ def _ladder_outputs():
         rows.append({"level": info["level"], "n": info["n"], "wall": info["wall"], "steps": steps,
                      "seconds": seconds, "per_step": seconds / steps, "nprocs": info["nprocs"],
                      "growth": growth, "saved": False, "commit": info.get("commit", ""),
-                     "shares": timing_shares(log)})
+                     "resumed": bool(info.get("resumed")), "shares": timing_shares(log)})
     return rows
 
 
@@ -491,7 +491,7 @@ def write_doc(args, lattice, scaling, l8, rows):
                         (f"The cost per step at level 8 from the same restart file, 2 ranks "
                          f"(`{art['per_step_command']}`, commit {art['per_step_commit']}): "
                          f"{art['per_step_vector_s']:.3f} s with the artificial stress in the "
-                         f"vectorised loop, {art['per_step_plain_s']:.3f} s without it."),
+                         f"branch-free loop, {art['per_step_plain_s']:.3f} s without it."),
                         "",
                     ]
             for key in ("resumed_pmin_constant", "resumed_pmin"):
@@ -675,25 +675,37 @@ def write_doc(args, lattice, scaling, l8, rows):
         "",
         ("How the pair loops are built: three passes over the half neighbour list per step "
          "(kernel sums with the moment matrices and velocity gradients; conduction; momentum), "
-         "each a loop over the neighbours of one atom that the compiler vectorises (`omp simd` "
-         "directives, no threads): no branches in the loop body (a listed pair beyond the "
-         "support has a zero kernel, a pair with another body a zero gradient in the momentum "
-         "pass), the reductions of atom i in locals, the partner's sums scattered by index "
-         "(gathers and scatters of AVX2/AVX-512). The artificial stress (an integer exponent up "
-         "to 8) is part of the vectorised momentum loop; atoms within the support of the axis, "
+         "each an `omp simd` loop over the neighbours of one atom (no threads), written "
+         "without branches (a listed pair beyond the support has a zero kernel, a pair with "
+         "another body a zero gradient in the momentum pass), the reductions of atom i in "
+         "locals and the partner's sums scattered by index, so that a compiler can vectorise "
+         "it on a target with scatter stores (AVX-512). Atoms within the support of the axis, "
          "whose pairs have mirror images, take their pairs one by one (and every atom with "
-         "`loop scalar`, the reference the vectorised loop is tested against); the contact "
-         "pairs go through their own loop. The kernel derivative of "
-         "each listed pair is cached by the first pass for the other two. Profile of the "
-         "level-5 impact on 1 rank (this build; `perf record -F 999 lmp -in "
-         "examples/cold-spray-al-ti/in.impact -var level 5 -var tend 2e-9 -var tdump 2e-9`, "
-         "`perf report --sort symbol`): kernel-sum pass 32 %, momentum pass "
-         "23 %, conduction pass 12 %, neighbour-list builds 8 %, the per-atom updates "
+         "`loop scalar`, the reference the branch-free loop is tested against); the contact "
+         "pairs go through their own loop. The kernel derivative of each listed pair is "
+         "cached by the first pass for the other two. On this machine (AVX2; GCC 12.2 with "
+         "-march=native) the loops are not vectorised: GCC reports 'unsupported emulated "
+         "scatter' for the partner's sums (AVX2 gathers but does not scatter), and the "
+         "disassembly of the momentum and kernel-sum loops has scalar arithmetic only (4 to 9 "
+         "of about 400 instructions on 256-bit registers; the same in the build of 297001d "
+         "of the comparison below: its speed-up came from the branch-free loops, not from "
+         "vectors). Tried and not kept: each loop split into a vector loop "
+         "that writes one atom's pair terms to a buffer and a scalar loop that scatters them, "
+         "compiled with -fno-trapping-math (so that the selects are if-converted) and the "
+         "artificial stress's power without selects: the loops vectorise (emulated gathers, "
+         "or hardware gathers with -mtune-ctrl=use_gather_4parts,use_gather), and the level-5 "
+         "impact (2 ns after contact, 1 rank, 4 rounds alternating with the unsplit build) "
+         "took 33.7, 32.4, 32.6, 35.6 s against 35.6, 37.6, 32.9, 30.5 s: no gain beyond the "
+         "spread of repeats (the same binary took 30.5 to 47.6 s within 20 minutes on this "
+         "shared machine). The loops wait on their 20 to 30 gathered values per pair and the "
+         "scatters, not on arithmetic. Profile of the level-5 impact on 1 rank (6a5ad78; "
+         "`perf record -F 999 lmp -in examples/cold-spray-al-ti/in.impact -var level 5 -var "
+         "tend 2e-9 -var tdump 2e-9`, `perf report --sort symbol`): momentum pass 31 % "
+         "(own-body loop 30 %), kernel-sum pass 25 %, conduction pass 7 %, the cavitation "
+         "density of the tensile cutoff (a square root, taken several times per atom and step) "
+         "6 %, neighbour-list builds and the packed pair list 6 %, the per-atom updates "
          "(pressure, Jaumann rate and return map, Johnson-Cook, time step) together about "
-         "12 %. The vectorised loops are limited by their gathers and scatters (about 20 to "
-         "30 per pair), not by arithmetic; a build tuned without gathers (-mtune=generic) was "
-         "15 % slower, 512-bit vectors about 5 % slower (about 27 neighbours per atom fill "
-         "few 8-wide vectors)."),
+         "10 %."),
         "",
     ]
     lines += [
@@ -727,19 +739,23 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [
         "## Cost growth over the ladder",
         "",
-        "| level | particles | steps | loop time (s) | time per step (ms) | build |",
-        "|---|---|---|---|---|---|",
+        "| level | particles | ranks | steps | loop time (s) | time per step (ms) | build |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        lines.append(f"| {r['level']} | {r['n']} | {r['steps']} | {r['seconds']:.0f} | "
-                     f"{1e3 * r['per_step']:.1f} | "
-                     f"{r.get('commit') or 'earlier, before the vectorised loops'} |")
+        lines.append(f"| {r['level']} | {r['n']} | {r.get('nprocs', 2)} | {r['steps']}"
+                     + (" (resumed part)" if r.get("resumed") else "")
+                     + f" | {r['seconds']:.0f} | {1e3 * r['per_step']:.1f} | "
+                     f"{r.get('commit') or 'earlier, before the branch-free loops'} |")
     lines += [
         "",
-        "(The 40 ns runs of `python examples/cold-spray-al-ti/run.py --level L --np 2` "
-        "(bench/impact_ladder.py runs them all), 2 ranks, with conduction"
+        "(The 40 ns runs of `python examples/cold-spray-al-ti/run.py --level L --np N` "
+        "(bench/impact_ladder.py runs them all), with conduction; a resumed run's log holds "
+        "the part after its restart file, its wall time in the goal table both parts; runs "
+        "that shared the machine with others (the ladder's levels 1-5 beside a level-7 run, "
+        "docs/impact-ladder.md) took 1.2 to 1.4 times their time alone"
         + ("; rows without a commit are kept from docs/data/performance.json: they were "
-           "measured with builds before the vectorised pair loops and are as measured then"
+           "measured with builds before the branch-free pair loops and are as measured then"
            if any(not r.get("commit") for r in rows) else "")
         + ("; the level-7 run shared the machine with other jobs for part of its 51 "
            "minutes, which raises its time per step" if any(
@@ -769,15 +785,15 @@ def write_doc(args, lattice, scaling, l8, rows):
 
 # what each saved comparison of two builds (docs/data/compare-builds*.json) measured
 COMPARE_TITLES = {
-    "5a0e9de": "the build before the vectorised pair loops",
-    "a555195": "the build before the vectorised artificial stress and the smaller reverse "
+    "5a0e9de": "the build before the branch-free pair loops",
+    "a555195": "the build before the branch-free artificial stress and the smaller reverse "
                "communication",
 }
 COMPARE_NOTES = {
     ("a555195", 2): (
         "The smaller reverse communication (3 or 5 of the 9 momentum columns instead of 9) "
         "changes nothing measurable on 2 ranks (impact 1.01); with the artificial stress in "
-        "the vectorised loop the impact with artstress 0.3 runs 1.37 times faster; the "
+        "the branch-free loop the impact with artstress 0.3 runs 1.37 times faster; the "
         "lattice ratios (0.95 full physics, 1.30 heat only) are the machine's noise: their "
         "code paths did not change."),
     ("5a0e9de", 1): (
@@ -785,7 +801,7 @@ COMPARE_NOTES = {
         "(unchanged). At level 8 on 2 ranks the first steps cost 0.200 s against 0.218 s "
         "with the earlier build (this page's earlier run, in the history of "
         "docs/data/performance.json): a problem of that size waits on memory more than "
-        "on the arithmetic the vectorised loops save."),
+        "on the arithmetic the branch-free loops save."),
 }
 
 

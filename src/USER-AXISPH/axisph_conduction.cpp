@@ -146,7 +146,7 @@ void Conduction::pair_weights(const PairList *list, const double *fdr, const Pai
   double *weights = stencil.data();
 
   // GENERAL: with mirror images (atoms within the support of the axis) or
-  // distance-dependent conductivities, else a loop the compiler vectorises
+  // distance-dependent conductivities, else a branch-free loop
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int jnum = numneigh[i];

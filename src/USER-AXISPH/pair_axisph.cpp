@@ -1765,7 +1765,7 @@ void PairAxisph::penalty_pass()
 
 /* ----------------------------------------------------------------------
    the momentum sums of the pairs of one body: rows next to the axis (mirror
-   images) pair by pair, the others in a loop the compiler vectorises
+   images) pair by pair, the others in a branch-free loop
    (unless loop scalar, or the artificial stress has an exponent that is not
    a small integer); rows within two supports of the axis have partners whose
    corrections L and U differ (SPLIT)
