@@ -95,6 +95,23 @@ def test_scene_run_conserves_and_sums_up(tmp_path: Path) -> None:
     assert keys["particle_T_max_K"] == pytest.approx(float(last["d_temp"][part].max()))
 
 
+def test_a_particle_through_its_plate_is_flagged(tmp_path: Path) -> None:
+    # a W particle at 700 m/s goes through a Ti plate half its diameter thick (it reaches
+    # the rigid base within 15 ns); on a plate twice its diameter it stays far above it
+    particle = Particle("W", diameter=10e-6, velocity=700.0)
+    thin = Scene(particle, Plate("Ti"), dx=1e-6, time=20e-9).run(tmp_path / "thin")
+    assert thin.returncode == 0, thin.output[-2000:]
+    assert len(thin.summary["warnings"]) == 1
+    assert "gone through the plate" in thin.summary["warnings"][0]
+    lowest = min(float(f["y"][f["type"] == 1].min()) for f in thin.frames)
+    assert lowest + 5e-6 < 4.0 * 1e-6
+    thick = Scene(particle, Plate("Ti", thickness=20e-6), dx=1e-6, time=20e-9).run(
+        tmp_path / "thick")
+    assert thick.returncode == 0, thick.output[-2000:]
+    assert thick.summary["warnings"] == []
+    assert min(float(f["y"][f["type"] == 1].min()) for f in thick.frames) > -10e-6
+
+
 def test_vtu_export_holds_the_dump(tmp_path: Path) -> None:
     meshio = pytest.importorskip("meshio")
     scene = Scene(Particle("Al", diameter=10e-6, velocity=100.0), Wall(), dx=1e-6, time=1e-9,

@@ -424,7 +424,33 @@ def summarise(scene: Scene, output: str, dump: Path, wall: float) -> dict:
         if frames:
             summary["key_numbers"] = key_numbers(frames[-1], scene)
             summary["key_numbers"]["time_s"] = frames[-1].time
+            summary["warnings"] = warnings(frames, scene)
     return summary
+
+
+# the kernel support 2 h in spacings (h = 2 dx, the scene's hfac)
+SUPPORT = 4.0
+
+
+def warnings(frames: list[Frame], scene: Scene) -> list[str]:
+    """What the dump frames show of a scene that does not model what it claims: a particle
+    that has gone through its plate to the rigid base squeezes the plate's remainder into a
+    film that heats numerically."""
+    out = []
+    if not scene.plate:
+        return out
+    _, thickness = scene.plate_size()
+    for frame in frames:
+        part = frame["type"] == PARTICLE
+        gap = float(frame["y"][part].min()) + thickness
+        if gap < SUPPORT * scene.dx:
+            out.append(f"at {duration(frame.time)} the particle's lowest atom is "
+                       f"{gap / scene.dx:.1f} spacings above the rigid base under the "
+                       f"{1e6 * thickness:g} um plate (within a kernel support): the particle "
+                       "has gone through the plate, and the film of plate left under it "
+                       "heats numerically; give a thicker plate (--plate-thickness)")
+            break
+    return out
 
 
 def key_numbers(frame: Frame, scene: Scene) -> dict[str, float]:
@@ -491,6 +517,7 @@ def key_table(summary: dict) -> str:
     if "viscous_heat_of_KE0" in summary:
         lines.append(f"heat of the artificial viscosity: "
                      f"{100 * summary['viscous_heat_of_KE0']:.1f} % of it")
+    lines += [f"WARNING: {text}" for text in summary.get("warnings", [])]
     for key, value in summary.get("key_numbers", {}).items():
         if key in KEY_LABELS:
             label, unit, scale = KEY_LABELS[key]
