@@ -48,6 +48,16 @@ def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None
         Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, tension="spall")
     with pytest.raises(ValueError, match="pmin"):
         Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, pmin=1e9)
+    assert "pair_coeff  1 2 contact stiffness 1.0\n" in deck
+    stiff = Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9,
+                  contact_stiffness=2.0).deck()
+    assert "pair_coeff  1 2 contact stiffness 2.0\n" in stiff
+    assert main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9", "--contact-stiffness",
+                 "2", "--out", str(tmp_path / "stiff"), "--deck-only"]) == 0
+    assert (tmp_path / "stiff" / "in.scene").read_text() == stiff
+    with pytest.raises(ValueError, match="stiffness"):
+        Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, contact_stiffness=0.0)
 
 
 def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:

@@ -57,6 +57,9 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--outside", choices=["remove", "stop"], default="remove",
                    help="a fragment leaving the box is removed and counted (default) or stops "
                         "the run")
+    p.add_argument("--contact-stiffness", type=float, default=1.0,
+                   help="scale of the penalty contact's stiffness (default 1; 2 keeps the "
+                        "bodies apart on the axis above about 1000 m/s)")
     p.add_argument("--pair-style", default="", help="extra pair_style axisph keywords")
     p.add_argument("--fix", default="", help="extra fix axisph keywords")
     p.add_argument("--np", type=int, default=1, help="MPI ranks")
@@ -78,7 +81,7 @@ def scene_of(args: argparse.Namespace) -> Scene:
     return Scene(particle, target, dx, args.time, conduction=not args.no_conduction,
                  dump_every=args.dump_every, pair_style=args.pair_style,
                  fix_keywords=args.fix, tension=args.tension, pmin=args.pmin,
-                 outside=args.outside)
+                 outside=args.outside, contact_stiffness=args.contact_stiffness)
 
 
 def _impact(args: argparse.Namespace) -> int:

@@ -110,6 +110,9 @@ class Scene:
     ``pmin`` (a numerical regularisation of the jet's tearing, not a spall strength);
     "none" gives them any tension. ``outside``: "remove" (default) removes and counts the
     fragments that leave the box (their energy stays in the balance), "stop" stops the run.
+    ``contact_stiffness``: the scale of the penalty contact's stiffness (``pair_coeff 1 2
+    contact stiffness``); above about 1000 m/s the default 1 can let the bodies pass through
+    each other on the axis (docs/stability.md), 2 does not.
     """
 
     particle: Particle
@@ -124,8 +127,11 @@ class Scene:
     pmin: float = PMIN
     voids: float = VOIDS
     outside: str = "remove"
+    contact_stiffness: float = 1.0
 
     def __post_init__(self) -> None:
+        if not (self.contact_stiffness > 0.0 and math.isfinite(self.contact_stiffness)):
+            raise ValueError(f"the contact stiffness must be > 0, got {self.contact_stiffness!r}")
         if self.tension not in ("cutoff", "none"):
             raise ValueError(f"tension must be cutoff or none, got {self.tension!r}")
         if self.outside not in ("remove", "stop"):
@@ -228,7 +234,7 @@ pair_style  axisph {pair_style}
 pair_coeff  1 1 {particle_coeff}
 # {target_name}
 pair_coeff  2 2 {target_coeff}
-pair_coeff  1 2 contact
+pair_coeff  1 2 contact stiffness {stiffness!r}
 set         group particle d_temp {t_particle!r}
 {target_temperature}
 velocity    particle set 0 -${{v}} 0 units box
@@ -314,7 +320,7 @@ def _deck(scene: Scene) -> str:
         particle_coeff=materials.pair_coeff_keywords(pmat, conduction=conduction) + cutoff,
         target_name=target_name, target_coeff=target_coeff, t_particle=p.temperature,
         target_temperature=target_temperature, wall_at=wall_at,
-        nthermo=steps_per_line, outside=scene.outside,
+        nthermo=steps_per_line, outside=scene.outside, stiffness=scene.contact_stiffness,
         lost=" lost ignore" if scene.outside == "remove" else "")
 
 
