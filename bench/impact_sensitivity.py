@@ -1,8 +1,8 @@
 """Sensitivity of the M2 impact's key numbers to the numerical parameters.
 
 Runs examples/cold-spray-al-ti/run.py at one level for the artificial viscosity alpha
-(beta = 2 alpha), h / spacing, the interface conductivity rule, kappa1 halved and a
-tensile cutoff of both materials, and writes docs/impact-sensitivity.md.
+(beta = 2 alpha), h / spacing, the interface conductivity rule, kappa1 halved and without
+the deck's tensile cutoff, and writes docs/impact-sensitivity.md.
 
     python bench/impact_sensitivity.py [--level 3] [--np 2] [--only 1 2]
 """
@@ -26,7 +26,7 @@ OUT = IMPACT_OUTPUT
 CASES = [("reference", []), ("alpha = 0.5", ["alpha=0.5"]), ("alpha = 2", ["alpha=2.0"]),
          ("h = 1.6 spacings", ["hfac=1.6"]), ("h = 1.3 spacings", ["hfac=1.3"]),
          ("linear interface rule", ["rule=linear"]), ("kappa1 = 0.15", ["kappa1=0.15"]),
-         ("tensile cutoff pmin = -2 GPa", ["pmin=-2e9"])]
+         ("no tensile cutoff (the paper's model)", ["tension=none"])]
 # the quantities a run that stops early still gives, with the time they need
 EARLY = {"T_max_rstar_20ns_C": 20e-9, "sig_zz_axis_interface_10ns_GPa": 10e-9}
 KEYS = (*SUMMARY, "wall")
