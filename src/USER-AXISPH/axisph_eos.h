@@ -39,7 +39,12 @@ class EOS : public SubModel {
   virtual bool cavitates() const { return false; }
   virtual double cavitation_density(double /*temp*/) const { return 0.0; }
   // below the separation density the voids carry no tension: a separated particle
-  virtual double separation_density(double /*temp*/) const { return 0.0; }
+  double separation_density(double temp) const
+  {
+    return separation_of(cavitation_density(temp));
+  }
+  // the separation density of the temperature whose cavitation density is rho_cav
+  virtual double separation_of(double /*rho_cav*/) const { return 0.0; }
   // temperature after a step from rho to rho_new (temp at its start) that starts or ends
   // below the cavitation density, with the heat q per mass of the deviatoric stress
   virtual double cavitated_temperature(double rho, double rho_new, double temp, double q) const;
@@ -97,9 +102,9 @@ class EOSMie : public EOS {
   {
     return cutoff ? density_at_pressure(pmin, temp) : 0.0;
   }
-  double separation_density(double temp) const override
+  double separation_of(double rho_cav) const override
   {
-    return cutoff ? cavitation_density(temp) / (1.0 + voids) : 0.0;
+    return cutoff ? rho_cav / (1.0 + voids) : 0.0;
   }
   double cavitated_temperature(double rho, double rho_new, double temp, double q) const override;
 

@@ -76,7 +76,7 @@ void Material::advance(ParticleState &p, const StrainRate &e, double dt) const
   const Deviator s0 = p.s;
   const double rho_cav = cavitation_density(p.temp);
   double rho_new = p.rho * (1.0 - dt * div);
-  const double rho_sep = cavitating ? eos->separation_density(p.temp) : 0.0;
+  const double rho_sep = cavitating ? eos->separation_of(rho_cav) : 0.0;
   if (rho_new < rho_sep) rho_new = std::max(rho_new, std::min(p.rho, rho_sep));
 
   Deviator rotated = s0;
