@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -37,9 +38,10 @@ RESULT = DATA / "stability_map.json"
 FIGURE = FIGURES / "stability_map.png"
 # the thermo columns of in.map
 COLUMNS = ("Step", "Time", "f_sph[1]", "f_sph[4]", "f_sph[5]", "f_sph[6]", "c_tmax", "c_ymin",
-           "f_sph[12]")
+           "f_sph[12]", "f_sph[15]")
 
-BASE = {"pair": "AlTi", "v": 550.0, "diameter": 20e-6, "kappa1": 0.3, "kappa2": 0.1}
+BASE = {"pair": "AlTi", "v": 550.0, "diameter": 20e-6, "kappa1": 0.3, "kappa2": 0.1,
+        "cstiff": 1.0}
 SWEEPS = {
     "kappa1": [0.2, 0.3, 0.4, 0.5, 0.6],
     "kappa2": [0.05, 0.1, 0.2, 0.3, 0.4],
@@ -47,10 +49,15 @@ SWEEPS = {
     "diameter": [5e-6, 20e-6, 50e-6],
     "pair": ["AlTi", "CuAl", "AlSteel", "WTi"],
 }
+# beyond the one-at-a-time sweeps: the speeds at which the default contact lets the bodies
+# pass through each other on the axis, with a penalty contact twice as stiff
+EXTRA = [{"v": 1000.0, "cstiff": 2.0}, {"v": 1500.0, "cstiff": 2.0}]
 # melting temperature of the particle material (Johnson-Cook T_m; Cu and W: the sets of
 # in.map)
 AL_TM = load("Al-paper").johnson_cook.Tm
 MELT = {"AlTi": AL_TM, "CuAl": 1356.0, "AlSteel": AL_TM, "WTi": 1723.0}
+# fix axisph's count of the fragments that left the box (outside remove, the deck's default)
+REMOVED = re.compile(r"Fix axisph: (\d+) atoms left the box in this run and were removed")
 
 
 def configurations():
@@ -62,13 +69,13 @@ def configurations():
             if ident not in seen:
                 seen.add(ident)
                 out.append(cfg)
-    return out
+    return out + [dict(BASE, **extra) for extra in EXTRA]
 
 
 def analyse(cfg, output: str, wall: float):
     tables = [t for t in thermo_tables(output) if tuple(t) == COLUMNS]
     data = (np.concatenate([np.column_stack([t[c] for c in COLUMNS]) for t in tables])
-            if tables else np.zeros((0, 9)))
+            if tables else np.zeros((0, len(COLUMNS))))
     # keep the rows after the clock reset at the first contact
     back = np.where(np.diff(data[:, 1]) < 0.0)[0] if len(data) else []
     if len(back):
@@ -78,9 +85,12 @@ def analyse(cfg, output: str, wall: float):
     if len(data) == 0:
         out.update(status="failed before contact", trouble=error or "no output")
         return out
-    t, ke, total, tmax, embedded = data[:, 1], data[:, 3], data[:, 5], data[:, 6], data[:, 8]
-    ke0 = ke[0]
-    energy = (total - total[0]) / ke0
+    t, tmax, embedded = data[:, 1], data[:, 6], data[:, 8]
+    # fix axisph's energy drift over its reference (the kinetic energy at contact), the
+    # energy of removed fragments included
+    energy = data[:, 9]
+    removed = REMOVED.findall(output.split("axisph map:", 1)[-1])
+    out["removed"] = int(removed[-1][0]) if removed else 0
     out.update(t_end_ns=float(t[-1] * 1e9), energy_error=float(energy[-1]),
                energy_error_max=float(np.max(np.abs(energy))), tmax_K=float(np.max(tmax)),
                tmax_over_tm=float(np.max(tmax) / MELT[cfg["pair"]]),
@@ -95,8 +105,20 @@ def analyse(cfg, output: str, wall: float):
     inside = np.where(embedded > 0.6)[0]
     if len(inside):
         signs.append((t[inside[0]], "an atom with > 0.6 of its kernel sum from the other body"))
+    # the particle through the plate (D/2 thick) to the rigid base, within a kernel support
+    # (4 spacings): the plate's remainder under it is squeezed into a film
+    info = re.search(r"axisph map: .* dx (\S+) t0", output)
+    if info:
+        dx, thickness = float(info.group(1)), 0.5 * cfg["diameter"]
+        through = np.where(data[:, 7] + thickness < 4.0 * dx)[0]
+        out["through_plate"] = bool(len(through))
+        if len(through):
+            signs.append((t[through[0]], ("the particle through the plate, within a "
+                                          "kernel support of the rigid base")))
     signs.sort()
     trouble = [f"{what} at {when * 1e9:.1f} ns" for when, what in signs]
+    if out["removed"]:
+        trouble.append(f"{out['removed']} fragment particle(s) left the box and were removed")
     if error:
         trouble.append(error.replace("ERROR: ", "")[:160])
     out.update(status="stopped" if error else "completed",

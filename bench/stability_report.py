@@ -36,19 +36,21 @@ def map_section(data):
          "time around the paper's scene (Al on Ti, 550 m/s, 20 um, kappa1 = 0.3, kappa2 = 0.1), "
          f"level {data['level']}, 1 rank per run, the plate on a rigid frictionless base "
          "(fix axisph/wall), to 40 ns after contact (scaled with the "
-         "diameter). 'Energy error' is the change of kinetic plus internal energy over the run "
-         "relative to the kinetic energy at contact; 'embedded' the largest share of an atom's "
+         "diameter). 'Energy error' is fix axisph's energy drift over the run (kinetic, "
+         "internal and contact energy against the work of other forces, the fragments "
+         "removed on leaving the box included) relative to the kinetic energy at contact; 'embedded' the largest share of an atom's "
          "kernel sum that comes from the other body (about 0.5 at an interface, 1 inside); signs "
          "of trouble are listed in the order they appeared."),
         "",
-        ("| pair | v (m/s) | D (um) | kappa1 | kappa2 | result | reached (ns) | "
-         "energy error | hottest (K) / T_m | embedded | wall (s) | first signs of trouble |"),
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        ("| pair | v (m/s) | D (um) | kappa1 | kappa2 | contact stiffness | result | "
+         "reached (ns) | energy error | hottest (K) / T_m | embedded | wall (s) | "
+         "first signs of trouble |"),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["runs"]:
         lines.append(
             f"| {r['pair']} | {r['v']:g} | {r['diameter'] * 1e6:g} | {r['kappa1']:g} | "
-            f"{r['kappa2']:g} | {r['status']} | "
+            f"{r['kappa2']:g} | {r.get('cstiff', 1.0):g} | {r['status']} | "
             f"{fmt(r.get('t_end_ns'), '.1f')} | "
             f"{fmt(r.get('energy_error'), '+.4f')} | {fmt(r.get('tmax_K'), '.0f')} / "
             f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('embedded_max'), '.2f')} | "
@@ -60,7 +62,7 @@ def map_section(data):
     k1 = sorted(r["kappa1"] for r in done if r["pair"] == "AlTi" and r["v"] == 550.0
                 and r["diameter"] == 20e-6)
     why = "; ".join(f"{r['pair']} {r['v']:g} m/s {r['diameter'] * 1e6:g} um kappa1 "
-                    f"{r['kappa1']:g} kappa2 {r['kappa2']:g}: "
+                    f"{r['kappa1']:g} kappa2 {r['kappa2']:g} stiffness {r.get('cstiff', 1.0):g}: "
                     f"{(r.get('error') or '').split('Fix axisph:')[-1].split('(src/')[0].strip()}"
                     for r in stopped)
     lines += [
@@ -71,10 +73,42 @@ def map_section(data):
          f"({len([r for r in dens if r['kappa1'] > max(k1)])} run(s)). kappa2 up to 0.4 is "
          "stable in this scene because the acoustic limit is far below the conduction limit "
          "at this size (the conduction check of the heat-only scenes still applies)."
-         + (f" The runs that stop, with their messages: {why}." if stopped else "")),
+         + (f" The runs that stop, with their messages: {why}." if stopped else "")
+         + stiffer_remark(runs) + through_remark(runs)),
     ]
     lines += ["", "![stability map](figures/stability_map.png)", ""]
     return lines
+
+
+def stiffer_remark(runs) -> str:
+    """What the runs with a stiffer penalty contact (pair_coeff 1 2 contact stiffness s)
+    show against the same scene with the default s = 1."""
+    out = []
+    for r in runs:
+        if r.get("cstiff", 1.0) == 1.0:
+            continue
+        same = [b for b in runs if b.get("cstiff", 1.0) == 1.0 and all(
+            b[k] == r[k] for k in ("pair", "v", "diameter", "kappa1", "kappa2"))]
+        base = same[0]["status"] if same else "not run"
+        out.append(f"{r['pair']} at {r['v']:g} m/s with stiffness {r['cstiff']:g}: "
+                   f"{r['status']} at {fmt(r.get('t_end_ns'), '.1f')} ns, energy error "
+                   f"{fmt(r.get('energy_error'), '+.4f')} (stiffness 1: {base})")
+    return (" With a stiffer penalty contact (`pair_coeff 1 2 contact stiffness s`): "
+            + "; ".join(out) + "." if out else "")
+
+
+def through_remark(runs) -> str:
+    """The runs whose particle went through its plate (D/2 thick) to the rigid base."""
+    through = [r for r in runs if r.get("through_plate")]
+    if not through:
+        return ""
+    names = ", ".join(f"{r['pair']} at {r['v']:g} m/s, hottest {fmt(r.get('tmax_K'), '.0f')} K"
+                      for r in through)
+    return (f" In {len(through)} run(s) ({names}) the particle goes through the plate to "
+            "within a kernel support of the rigid base: the film of plate squeezed under it "
+            "can heat numerically, a plate too thin for that impact, not a failure of the "
+            "run; a thicker plate is the cure (the scenes of axisph impact warn of it, "
+            "docs/tutorial.md).")
 
 
 def stiff_section(data):
