@@ -61,21 +61,37 @@ def test_impact_key_numbers_level1(tmp_path: Path) -> None:
     assert np.median(last["d_temp"][ti]) - 273.15 < 2.0
 
 
-def test_m1_axis_stress_near_impedance_match(tmp_path: Path) -> None:
+@pytest.mark.parametrize("cstiff", [0.5, 1.0, 2.0])
+def test_m1_axis_stress_near_impedance_match(tmp_path: Path, cstiff: float) -> None:
     # case M1 (constant yield, no conduction): in the first fraction of a nanosecond the
     # axis is in uniaxial strain, whose stress is the 1d two-wave impedance match of Al on
     # Ti (4.885 GPa). The contact acts from the moment the surfaces touch: the column next
     # to the axis takes a spike in the first 0.15 ns (measured up to 1.4-1.7 times the
     # match at levels 1-3), then the axis carries about the match (0.98 of it on average
     # over 0.15-0.6 ns at level 1, 0.80 at levels 2 and 3 as the release from the edge of
-    # the contact arrives)
+    # the contact arrives); so with half and twice the penalty stiffness (0.97, 0.92)
     result = run_deck(IMPACT, tmp_path, level=1, case="M1", conduction="no", tend=1e-9,
-                      tdump=0.05e-9, dump="early.dump", restart=0)
+                      tdump=0.05e-9, dump="early.dump", restart=0, cstiff=cstiff)
     dx = parse_log(result.output)["dx"]
     frames = read_dump(tmp_path / "early.dump")
     window = [float(-f["f_sph[4]"][f["x"] < 1.5 * dx].min()) for f in frames
               if 0.15e-9 <= f.time <= 0.6e-9]
     assert 0.85 < np.mean(window) / impedance_match(550.0) < 1.15
+
+
+def test_m1_paper_contact_has_no_spike(tmp_path: Path) -> None:
+    # the paper's stress-based contact (-var contact stress) starts from the stresses of the
+    # touching rows: no spring, no step-loaded overshoot; its largest compression on the
+    # axis in the first nanosecond stays below the 1d match (0.90 of it at level 1)
+    result = run_deck(IMPACT, tmp_path, level=1, case="M1", conduction="no", tend=1e-9,
+                      tdump=0.05e-9, dump="early.dump", restart=0, contact="stress")
+    dx = parse_log(result.output)["dx"]
+    peak = max(float(-f["f_sph[4]"][f["x"] < 1.5 * dx].min())
+               for f in read_dump(tmp_path / "early.dump"))
+    assert 0.5 < peak / impedance_match(550.0) < 1.0
+    bad = run_lammps(IMPACT, {"level": 1, "contact": "glue"}, cwd=tmp_path)
+    assert "ERROR: contact must be penalty or stress, got glue" in bad.output
+    assert bad.returncode != 0
 
 
 def test_contact_does_not_stick(tmp_path: Path) -> None:

@@ -31,11 +31,13 @@ from axisph.thermo import parse_log
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 DECK = HERE.parent / "cold-spray-al-ti" / "in.impact"
-def run_level(level: int, nprocs: int, out: Path) -> dict:
+def early_peak(level: int, nprocs: int, out: Path, **variables):
+    """The first 3 ns of case M1 (dumps every 0.05 ns): the spacing, the largest axial
+    compression of a particle on the axis (r < 1.5 dx) and its time, and the run."""
     out.mkdir(parents=True, exist_ok=True)
     early = run_lammps(DECK, {"level": level, "case": "M1", "conduction": "no", "tend": 3e-9,
-                              "tdump": 0.05e-9, "dump": "early.dump", "restart": 0},
-                       nprocs=nprocs, cwd=out)
+                              "tdump": 0.05e-9, "dump": "early.dump", "restart": 0,
+                              **variables}, nprocs=nprocs, cwd=out)
     if early.returncode != 0 or early.error:
         raise SystemExit(early.output[-3000:])
     dx = parse_log(early.output)["dx"]
@@ -45,6 +47,27 @@ def run_level(level: int, nprocs: int, out: Path) -> dict:
         compression = float(-f["f_sph[4]"][axis].min())
         if compression > peak:
             peak, peak_time = compression, f.time
+    return dx, peak, peak_time, early
+
+
+# the contact variants of the first 3 ns at level 1: (label, in.impact variables)
+CONTACT_VARIANTS = [("penalty, stiffness 0.5", {"cstiff": 0.5}),
+                    ("penalty, stiffness 2", {"cstiff": 2.0}),
+                    ("the paper's contact (contact stress)", {"contact": "stress"})]
+
+
+def contact_study(nprocs: int, out: Path) -> list:
+    """The peak axial compression on the axis at level 1 with the contact variants."""
+    rows = []
+    for k, (label, variables) in enumerate(CONTACT_VARIANTS):
+        _, peak, peak_time, _ = early_peak(1, nprocs, out / f"contact{k}", **variables)
+        rows.append({"label": label, "variables": variables, "peak": peak,
+                     "peak_time": peak_time})
+    return rows
+
+
+def run_level(level: int, nprocs: int, out: Path) -> dict:
+    dx, peak, peak_time, early = early_peak(level, nprocs, out)
 
     full = run_lammps(DECK, {"level": level, "case": "M1", "conduction": "no", "tdump": 10e-9,
                              "dump": "m1.dump", "restart": 0}, nprocs=nprocs, cwd=out)
@@ -88,7 +111,7 @@ def figure(results, path: Path) -> None:
     plt.close(fig)
 
 
-def page(results, match: float, command: str) -> str:
+def page(results, match: float, command: str, contact: list) -> str:
     lines = [
         "# Case M1: the impact verification without conduction", "",
         (f"`{command}` (Al sphere of 20 um at 550 m/s on Ti, both at 0 C, constant yield "
@@ -104,7 +127,7 @@ def page(results, match: float, command: str) -> str:
          f"interface gives sig_zz = -{match / 1e9:.3f} GPa (the thermal pressure of the "
          "plastic work, about 1 %, left out). On a sphere this state lasts only while the "
          "edge of the contact runs ahead of the waves (about R v / (2 c^2) = 0.1 ns)."
-         + overshoot(results, match)), "",
+         + overshoot(results, match, contact)), "",
         ("| level | spacing (um) | particles | peak -sig_zz on the axis, first 3 ns (GPa) "
          "| at (ns) | of the 1d value | energy change / KE0 at 40 ns | viscous heat / KE0 "
          "| KE at 40 ns / KE0 | wall (s) |"),
@@ -130,8 +153,9 @@ def page(results, match: float, command: str) -> str:
     return "\n".join(lines)
 
 
-def overshoot(results: list, match: float) -> str:
-    """What the peaks of the table say against the 1d value."""
+def overshoot(results: list, match: float, contact: list) -> str:
+    """What the peaks of the table (and of the contact variants at level 1) say against the
+    1d value."""
     ratios = [r["peak"] / match for r in results]
     if max(ratios) <= 1.05:
         return (" The SPH front needs 2h to form, so the peak on the axis stays below the 1d "
@@ -144,14 +168,12 @@ def overshoot(results: list, match: float) -> str:
             "The penalty contact (the default of pair_coeff I J contact) is a spring between "
             "the touching rows without damping, and the viscosity acts inside each body only; "
             "the overshoot of a step-loaded spring does not depend on its stiffness. At level "
-            "1 the mean axial stress of the first Ti row on the axis rises to 7.5 GPa at "
-            "0.17 ns and swings between 0.5 and 4 GPa over the next 0.5 ns; with stiffness "
-            "0.5 and 2 the single-particle peak is 7.66 and 7.83 GPa, with the paper's "
-            "contact (`contact stress`) 4.40 GPa, 0.90 of the 1d value (`lmp -in "
-            "examples/cold-spray-al-ti/in.impact -var level 1 -var case M1 -var conduction "
-            "no -var tend 3e-9 -var tdump 0.05e-9` with the deck's pair_coeff 1 2 line "
-            "changed). The axial stress at the interface that the M2 results page reports is "
-            "a mean over 8-12 ns.")
+            "1 the peak is "
+            + "; ".join(f"{r['peak'] / 1e9:.2f} GPa ({r['peak'] / match:.2f} of the 1d "
+                        f"value) with {r['label']}" for r in contact)
+            + " (the same 3 ns runs, `-var cstiff S` or `-var contact stress` of in.impact). "
+            "The axial stress at the interface that the M2 results page reports is a mean "
+            "over 8-12 ns.")
 
 
 def main() -> None:
@@ -171,6 +193,10 @@ def main() -> None:
               f"({res['peak'] / match:.3f} of the 1d impedance match {match / 1e9:.3f} GPa); "
               f"energy change {res['energy']:+.4f} of KE0, viscous heat {res['viscous']:.3f}",
               flush=True)
+    contact = contact_study(args.np, args.out)
+    for r in contact:
+        print(f"M1 level 1, {r['label']}: peak {r['peak'] / 1e9:.3f} GPa "
+              f"({r['peak'] / match:.3f} of the 1d value)", flush=True)
     figure(results, args.out / "m1_axis.png")
     print(f"figure written to {args.out / 'm1_axis.png'}")
     if args.doc is not None:
@@ -178,7 +204,7 @@ def main() -> None:
         command = ("python examples/impact-verification/run.py --levels "
                    + " ".join(map(str, args.levels)) + f" --np {args.np} --doc "
                    + str(args.doc.resolve().relative_to(ROOT)))
-        args.doc.write_text(page(results, match, command))
+        args.doc.write_text(page(results, match, command, contact))
         print(f"wrote {args.doc}")
 
 
