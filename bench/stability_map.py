@@ -28,6 +28,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from axisph.dump import read_dump
 from axisph.materials import load
 from axisph.runner import run_lammps
 from axisph.thermo import thermo_tables
@@ -126,6 +127,24 @@ def analyse(cfg, output: str, wall: float):
     return out
 
 
+def axis_mixing(dump: Path, output: str) -> int:
+    """The plate particles of the two columns next to the axis (r < 2 dx) that lie above
+    the lowest particle atom of those columns in the last frame: bodies that passed into
+    each other on the axis."""
+    info = re.search(r"axisph map: .* dx (\S+) t0", output)
+    if not (info and dump.is_file()):
+        return 0
+    frames = read_dump(dump)
+    if not frames:
+        return 0
+    f, dx = frames[-1], float(info.group(1))
+    near = f["x"] < 2.0 * dx
+    part, plate = near & (f["type"] == 1), near & (f["type"] == 2)
+    if not (part.any() and plate.any()):
+        return 0
+    return int(np.count_nonzero(f["y"][plate] > f["y"][part].min()))
+
+
 def run_one(cfg, level: int, work: Path, deck: Path):
     tag = "-".join(f"{k}_{v:g}" if isinstance(v, (int, float)) else f"{k}_{v}"
                    for k, v in cfg.items())
@@ -137,6 +156,13 @@ def run_one(cfg, level: int, work: Path, deck: Path):
     res = run_lammps(deck, variables, nprocs=1, cwd=run_dir)
     wall = time.perf_counter() - start
     out = analyse(cfg, res.output, wall)
+    mixed = axis_mixing(run_dir / "map.dump", res.output)
+    if mixed:
+        out["axis_mixed"] = mixed
+        out["trouble"] = "; ".join(t for t in (out["trouble"], (
+            f"at the end {mixed} plate particle(s) of the two columns next to the axis lie "
+            "above the particle's lowest atom there (the bodies interpenetrate on the axis)"))
+            if t and t != "none")
     print(f"{tag}: {out['status']}, {wall:.0f} s, trouble: {out['trouble']}", flush=True)
     return out
 

@@ -90,9 +90,11 @@ def stiffer_remark(runs) -> str:
         same = [b for b in runs if b.get("cstiff", 1.0) == 1.0 and all(
             b[k] == r[k] for k in ("pair", "v", "diameter", "kappa1", "kappa2"))]
         base = same[0]["status"] if same else "not run"
+        mixed = (f", {r['axis_mixed']} plate particle(s) inside the particle on the axis at "
+                 "the end" if r.get("axis_mixed") else ", the bodies apart on the axis")
         out.append(f"{r['pair']} at {r['v']:g} m/s with stiffness {r['cstiff']:g}: "
                    f"{r['status']} at {fmt(r.get('t_end_ns'), '.1f')} ns, energy error "
-                   f"{fmt(r.get('energy_error'), '+.4f')} (stiffness 1: {base})")
+                   f"{fmt(r.get('energy_error'), '+.4f')}{mixed} (stiffness 1: {base})")
     return (" With a stiffer penalty contact (`pair_coeff 1 2 contact stiffness s`): "
             + "; ".join(out) + "." if out else "")
 

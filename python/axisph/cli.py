@@ -58,8 +58,9 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
                    help="a fragment leaving the box is removed and counted (default) or stops "
                         "the run")
     p.add_argument("--contact-stiffness", type=float, default=1.0,
-                   help="scale of the penalty contact's stiffness (default 1; 2 keeps the "
-                        "bodies apart on the axis above about 1000 m/s)")
+                   help="scale of the penalty contact's stiffness (default 1; above about "
+                        "1000 m/s the default can let the bodies pass through each other on "
+                        "the axis: docs/stability.md)")
     p.add_argument("--pair-style", default="", help="extra pair_style axisph keywords")
     p.add_argument("--fix", default="", help="extra fix axisph keywords")
     p.add_argument("--np", type=int, default=1, help="MPI ranks")

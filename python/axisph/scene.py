@@ -112,7 +112,7 @@ class Scene:
     fragments that leave the box (their energy stays in the balance), "stop" stops the run.
     ``contact_stiffness``: the scale of the penalty contact's stiffness (``pair_coeff 1 2
     contact stiffness``); above about 1000 m/s the default 1 can let the bodies pass through
-    each other on the axis (docs/stability.md), 2 does not.
+    each other on the axis (docs/stability.md); 2 keeps Al and Ti apart at 1000 m/s.
     """
 
     particle: Particle
