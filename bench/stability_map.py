@@ -31,6 +31,7 @@ import numpy as np
 from axisph.dump import read_dump
 from axisph.materials import load
 from axisph.runner import run_lammps
+from axisph.scene import REMOVED, SUPPORT
 from axisph.thermo import thermo_tables
 from common import DATA, EXAMPLES, FIGURES
 
@@ -57,8 +58,6 @@ EXTRA = [{"v": 1000.0, "cstiff": 2.0}, {"v": 1500.0, "cstiff": 2.0}]
 # in.map)
 AL_TM = load("Al-paper").johnson_cook.Tm
 MELT = {"AlTi": AL_TM, "CuAl": 1356.0, "AlSteel": AL_TM, "WTi": 1723.0}
-# fix axisph's count of the fragments that left the box (outside remove, the deck's default)
-REMOVED = re.compile(r"Fix axisph: (\d+) atoms left the box in this run and were removed")
 
 
 def configurations():
@@ -73,7 +72,13 @@ def configurations():
     return out + [dict(BASE, **extra) for extra in EXTRA]
 
 
-def analyse(cfg, output: str, wall: float):
+def spacing_of(output: str) -> float | None:
+    """The particle spacing the deck prints with its scene."""
+    info = re.search(r"axisph map: .* dx (\S+) t0", output)
+    return float(info.group(1)) if info else None
+
+
+def analyse(cfg, output: str, wall: float, dump: Path | None = None):
     tables = [t for t in thermo_tables(output) if tuple(t) == COLUMNS]
     data = (np.concatenate([np.column_stack([t[c] for c in COLUMNS]) for t in tables])
             if tables else np.zeros((0, len(COLUMNS))))
@@ -106,12 +111,11 @@ def analyse(cfg, output: str, wall: float):
     inside = np.where(embedded > 0.6)[0]
     if len(inside):
         signs.append((t[inside[0]], "an atom with > 0.6 of its kernel sum from the other body"))
-    # the particle through the plate (D/2 thick) to the rigid base, within a kernel support
-    # (4 spacings): the plate's remainder under it is squeezed into a film
-    info = re.search(r"axisph map: .* dx (\S+) t0", output)
-    if info:
-        dx, thickness = float(info.group(1)), 0.5 * cfg["diameter"]
-        through = np.where(data[:, 7] + thickness < 4.0 * dx)[0]
+    # the particle through the plate (D/2 thick) to the rigid base, within a kernel support:
+    # the plate's remainder under it is squeezed into a film
+    dx = spacing_of(output)
+    if dx:
+        through = np.where(data[:, 7] + 0.5 * cfg["diameter"] < SUPPORT * dx)[0]
         out["through_plate"] = bool(len(through))
         if len(through):
             signs.append((t[through[0]], ("the particle through the plate, within a "
@@ -120,6 +124,12 @@ def analyse(cfg, output: str, wall: float):
     trouble = [f"{what} at {when * 1e9:.1f} ns" for when, what in signs]
     if out["removed"]:
         trouble.append(f"{out['removed']} fragment particle(s) left the box and were removed")
+    mixed = axis_mixing(dump, dx) if (dump and dx) else 0
+    if mixed:
+        out["axis_mixed"] = mixed
+        trouble.append(f"at the end {mixed} plate particle(s) of the two columns next to the "
+                       "axis lie above the particle's lowest atom there (the bodies "
+                       "interpenetrate on the axis)")
     if error:
         trouble.append(error.replace("ERROR: ", "")[:160])
     out.update(status="stopped" if error else "completed",
@@ -127,17 +137,14 @@ def analyse(cfg, output: str, wall: float):
     return out
 
 
-def axis_mixing(dump: Path, output: str) -> int:
+def axis_mixing(dump: Path, dx: float) -> int:
     """The plate particles of the two columns next to the axis (r < 2 dx) that lie above
     the lowest particle atom of those columns in the last frame: bodies that passed into
     each other on the axis."""
-    info = re.search(r"axisph map: .* dx (\S+) t0", output)
-    if not (info and dump.is_file()):
-        return 0
-    frames = read_dump(dump)
+    frames = read_dump(dump) if dump.is_file() else []
     if not frames:
         return 0
-    f, dx = frames[-1], float(info.group(1))
+    f = frames[-1]
     near = f["x"] < 2.0 * dx
     part, plate = near & (f["type"] == 1), near & (f["type"] == 2)
     if not (part.any() and plate.any()):
@@ -155,14 +162,7 @@ def run_one(cfg, level: int, work: Path, deck: Path):
     start = time.perf_counter()
     res = run_lammps(deck, variables, nprocs=1, cwd=run_dir)
     wall = time.perf_counter() - start
-    out = analyse(cfg, res.output, wall)
-    mixed = axis_mixing(run_dir / "map.dump", res.output)
-    if mixed:
-        out["axis_mixed"] = mixed
-        out["trouble"] = "; ".join(t for t in (out["trouble"], (
-            f"at the end {mixed} plate particle(s) of the two columns next to the axis lie "
-            "above the particle's lowest atom there (the bodies interpenetrate on the axis)"))
-            if t and t != "none")
+    out = analyse(cfg, res.output, wall, run_dir / "map.dump")
     print(f"{tag}: {out['status']}, {wall:.0f} s, trouble: {out['trouble']}", flush=True)
     return out
 

@@ -35,6 +35,9 @@ ALIASES = {"Al": "Al-paper", "Ti": "Ti-paper", "Cu": "OFHC-Cu", "steel": "AISI43
            "4340": "AISI4340", "6061": "Al6061-T6", "42CrMo4": "42CrMo4", "W": "W", "Ni": "Ni",
            "CP-Ti": "CP-Ti"}
 PARTICLE, TARGET = 1, 2
+# the kernel support 2 h in spacings (h = 2 dx, pair_style axisph's default hfac): the gap
+# between the bodies at the start, and the reach of a particle
+SUPPORT = 4.0
 # dump columns under the names the scene's dumps give them (dump_modify colname)
 FIX_COLUMNS = {3: "pressure", 4: "sig_zz", 5: "sig_rr", 6: "sig_tt", 7: "sig_zr",
                8: "von_mises", 9: "energy", 10: "yield"}
@@ -275,8 +278,7 @@ print       "axisph scene: done at $(time)"
 
 def _deck(scene: Scene) -> str:
     p, dx = scene.particle, scene.dx
-    hfac = 2.0
-    gap = 2.0 * hfac * dx
+    gap = SUPPORT * dx
     radius = 0.5 * p.diameter
     if p.shape == "sphere":
         centre = radius + gap
@@ -432,10 +434,6 @@ def summarise(scene: Scene, output: str, dump: Path, wall: float) -> dict:
             summary["key_numbers"]["time_s"] = frames[-1].time
             summary["warnings"] = warnings(frames, scene)
     return summary
-
-
-# the kernel support 2 h in spacings (h = 2 dx, the scene's hfac)
-SUPPORT = 4.0
 
 
 def warnings(frames: list[Frame], scene: Scene) -> list[str]:

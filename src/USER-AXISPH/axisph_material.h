@@ -90,9 +90,10 @@ struct Material {
     return cavitating ? eos->matrix_density(rho, temp) : rho;
   }
   // true if the matrix is stretched below ratio rho0 (torn, for fix axisph's rhoratio lo)
+  // (ratio 0: never, without the cavitation density's root)
   bool stretched_below(double rho, double temp, double ratio) const
   {
-    return matrix_density(rho, temp) < ratio * rho0;
+    return ratio > 0.0 && matrix_density(rho, temp) < ratio * rho0;
   }
   // the yield stress of the state, 0 for a cavitated matrix
   double yield(const ParticleState &p) const;

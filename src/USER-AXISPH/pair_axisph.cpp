@@ -1267,9 +1267,8 @@ void PairAxisph::update_pairdata()
   for (int i = 0; i < nall; i++) {
     const Material &m = mat[type[i]];
     vol[i] = rmass[i] / (rho[i] * (axisym ? x[i][0] : 1.0));
-    // an eroded or torn particle carries no stress (torn: only with torn erode, tear > 0;
-    // the test takes the cavitation density's root)
-    const bool torn = tear > 0.0 && m.stretched_below(rho[i], temp[i], tear);
+    // an eroded or torn particle carries no stress (torn: only with torn erode, tear > 0)
+    const bool torn = m.stretched_below(rho[i], temp[i], tear);
     const double keep = (shep[i][SH_WBODY] < erode || torn) ? 0.0 : 1.0;
     press[i] = keep * m.pressure(rho[i], temp[i]);
     double *row = pairdata[i];
@@ -1382,7 +1381,7 @@ void PairAxisph::strain_rates()
     switches[i] = viscosity->switch_after_step(div, curl, c, kernel.h, dt, share[i], div_last[i]);
     terms[i][FixAxisph::T_SIGNAL] = viscosity->signal_speed(switches[i], div, kernel.h);
     // 1: eroded (too few neighbours of its body), 2: torn (density below the fix's limit)
-    const bool torn = tear > 0.0 && mat[atom->type[i]].stretched_below(rho[i], temp[i], tear);
+    const bool torn = mat[atom->type[i]].stretched_below(rho[i], temp[i], tear);
     terms[i][FixAxisph::T_ERODED] = torn ? 2.0 : (wbody[i] < erode) ? 1.0 : 0.0;
   }
   // the momentum pass of the setup reads the switches of the ghosts; in a step they come
