@@ -69,6 +69,23 @@ def test_given_build_of_the_plugin_is_run(tmp_path: Path) -> None:
         run_lammps(deck, cwd=tmp_path, plugin=tmp_path / "nothing")
 
 
+def test_plugin_named_by_the_environment_is_run(tmp_path: Path,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    # AXISPH_PLUGIN selects a build for every run of the scripts, as for axisph.launch
+    build = tmp_path / "build"
+    build.mkdir()
+    shutil.copy(axisph.plugin_path(), build / "axisphplugin.so")
+    deck = tmp_path / "in.runs"
+    deck.write_text(TWO_RUNS)
+    monkeypatch.setenv("AXISPH_PLUGIN", str(build / "axisphplugin.so"))
+    result = run_lammps(deck, cwd=tmp_path)
+    assert result.ok, result.output[-2000:]
+    assert f"Loaded 1 plugins from {build.resolve()}" in result.output
+    monkeypatch.setenv("AXISPH_PLUGIN", str(tmp_path / "nothing"))
+    with pytest.raises(FileNotFoundError):
+        run_lammps(deck, cwd=tmp_path)
+
+
 def test_run_past_its_timeout_is_killed(tmp_path: Path) -> None:
     deck = tmp_path / "in.long"
     deck.write_text(TWO_RUNS.replace("run 3\nrun 4\n", "run 100000000\n"))

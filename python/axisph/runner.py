@@ -229,7 +229,7 @@ def run_lammps(
     plugin
         Directory of a build of the plugin (or its ``axisphplugin.so``): run the wheel's
         LAMMPS binary with only that plugin on ``LAMMPS_PLUGIN_PATH`` instead of the
-        installed one.
+        installed one (default: the environment variable ``AXISPH_PLUGIN``, if set).
     wrapper
         Command put in front of LAMMPS on every rank (``perf record ...``,
         ``/usr/bin/time -v``).
@@ -262,6 +262,7 @@ def _command(nprocs: int, plugin: PathLike | None,
              wrapper: Sequence[str]) -> tuple[list[str], dict[str, str]]:
     """The command that starts LAMMPS (without its arguments) and its environment."""
     cmd: list[str] = []
+    plugin = plugin if plugin is not None else os.environ.get("AXISPH_PLUGIN")
     if nprocs > 1:
         mpirun = shutil.which("mpirun")
         if mpirun is None:
