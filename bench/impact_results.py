@@ -1,9 +1,11 @@
 """Side-by-side table of the M2 impact against the paper, from the runs of
 examples/cold-spray-al-ti/run.py (key_numbers.json in examples/cold-spray-al-ti/output/),
-with the differences to the paper. Copies the finest level's figures into docs/figures/
-and writes docs/results-impact.md.
+with the differences to the paper. Keeps each run's key numbers in
+docs/data/results-M2-level<L>.json (the page is rebuilt from those records where a run's
+output folder is gone), copies the finest level's figures into docs/figures/ and writes
+docs/results-impact.md.
 
-    python bench/impact_results.py [--levels 6 7] [--nocond-levels 6]
+    python bench/impact_results.py [--levels 6 7 8] [--nocond-levels 6]
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import subprocess
 from pathlib import Path
 
 from axisph.impact import KEY_NUMBERS, SHOWN, paper_gap, shown
-from common import DOCS, IMPACT_OUTPUT, ROOT
+from common import DATA, DOCS, IMPACT_OUTPUT, ROOT
 
 OUT = IMPACT_OUTPUT
 # (key, label, the paper's statement) of the rows of the tables
@@ -23,8 +25,12 @@ ROWS = [(key, KEY_NUMBERS[key].label, KEY_NUMBERS[key].paper) for key in SHOWN]
 
 
 def load(tag: str):
-    path = OUT / tag / "key_numbers.json"
-    return json.loads(path.read_text()) if path.is_file() else None
+    """The key numbers of run ``tag``: from its output folder (and then kept as the record
+    in docs/data), else from the record."""
+    path, record = OUT / tag / "key_numbers.json", DATA / f"results-{tag}.json"
+    if path.is_file():
+        record.write_text(path.read_text())
+    return json.loads(record.read_text()) if record.is_file() else None
 
 
 def same_source(commits) -> str:
@@ -137,7 +143,11 @@ def main() -> None:
     figs = args.doc.parent / "figures"
     figs.mkdir(parents=True, exist_ok=True)
     for name in ("fig6_profiles", "fig7_stress", "fig8_temperature", "fig9_plastic"):
-        shutil.copy(OUT / f"M2-level{finest}" / f"{name}.png", figs / f"impact_{name}.png")
+        made = OUT / f"M2-level{finest}" / f"{name}.png"
+        if made.is_file():
+            shutil.copy(made, figs / f"impact_{name}.png")
+        else:
+            print(f"no {made}: {figs / ('impact_' + name + '.png')} kept")
 
     command = ("python bench/impact_results.py --levels " + " ".join(map(str, args.levels))
                + " --nocond-levels " + " ".join(map(str, args.nocond_levels)))
@@ -177,11 +187,13 @@ def main() -> None:
         "",
         *differences(cols, f"level {finest}", fine),
         "",
-        "## Level 8",
-        "",
-        ("Level 8 (368 196 particles) has not been run at these defaults: it needs about "
-        "75 minutes on 2 ranks here (docs/performance.md)."),
-        "",
+        *([] if 8 in args.levels else [
+            "## Level 8",
+            "",
+            ("Level 8 (368 196 particles) is not in this table: it needs about two hours "
+             "on 2 ranks here (docs/performance.md)."),
+            "",
+        ]),
         f"## Figures (level {finest})",
         "",
         "![u(z) on the axis and T(z) at r*](figures/impact_fig6_profiles.png)",

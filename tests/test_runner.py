@@ -9,7 +9,7 @@ from pathlib import Path
 import axisph
 import pytest
 from axisph.materials import pair_coeff_keywords
-from axisph.runner import parse_loops, run_lammps
+from axisph.runner import Progress, parse_loops, run_lammps
 from conftest import preamble
 
 TWO_RUNS = preamble("1e-6", (0, 8, 0, 8)) + f"""
@@ -91,3 +91,31 @@ def test_run_past_its_timeout_is_killed(tmp_path: Path) -> None:
     deck.write_text(TWO_RUNS.replace("run 3\nrun 4\n", "run 100000000\n"))
     with pytest.raises(subprocess.TimeoutExpired):
         run_lammps(deck, cwd=tmp_path, nprocs=2, timeout=2.0)
+
+
+def test_progress_counts_from_the_contact_and_extrapolates_the_time_left(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    clock = iter([0.0, 100.0, 200.0, 300.0])
+    monkeypatch.setattr("axisph.runner.time.perf_counter", lambda: next(clock))
+    seen: list[str] = []
+    progress = Progress(40e-9, seen.append, start="axisph contact:", every=0.0)
+    progress("   Step          Time       f_sph[1]\n")
+    progress("       0   -1e-09   1.0\n")          # before the contact: no line
+    progress("axisph contact: kinetic0 1e-6\n")   # clock 0
+    progress("   Step          Time       f_sph[1]\n")
+    progress("       0   0   1.0\n")              # clock 100: the count's first row
+    progress("     100   1e-08   1.0\n")          # clock 200: 10 ns in 100 s
+    progress("     200   2e-08   1.0\n")          # clock 300
+    assert seen[0] == "first contact: clock reset to 0"
+    assert seen[1] == "t = 0 ns of 40 ns (0.0 %), 100 s so far"
+    assert seen[2] == "t = 10 ns of 40 ns (25.0 %), 200 s so far, about 600 s left"
+    assert seen[3] == "t = 20 ns of 40 ns (50.0 %), 300 s so far, about 300 s left"
+
+
+def test_progress_of_a_resumed_run_starts_at_once() -> None:
+    seen: list[str] = []
+    progress = Progress(40e-9, seen.append, every=1e9)
+    progress("Step Time\n")
+    progress("5000 3.2e-08\n")
+    progress("5100 3.3e-08\n")                 # within ``every`` of the last line
+    assert len(seen) == 1 and seen[0].startswith("t = 32 ns of 40 ns (80.0 %)")

@@ -10,7 +10,8 @@ evaluates the dump and log already in DIR without running; of a run that stopped
 20 ns it gives the numbers up to 20 ns and the energy change up to the stop. --resume
 continues a stopped run in DIR from its restart file impact.restart.a (or .b), with the
 variables given (e.g. --var artstress=0.3): its log is appended to log.txt and its dump
-frames replace those of impact.dump from the restart file's time on.
+frames replace those of impact.dump from the restart file's time on. As it runs it prints
+every 30 s the simulated time after contact, its share of the end time and the time left.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from axisph.dump import merge_resumed_dump, read_dump
 from axisph.impact import AL, R_STAR, T_C, frame_at, key_numbers, key_table
-from axisph.runner import run_lammps
+from axisph.runner import Progress, run_lammps
 from axisph.thermo import parse_log
 
 HERE = Path(__file__).resolve().parent
@@ -176,8 +177,12 @@ def main() -> None:
         with open(out / "log.txt", "w") as log_file:
             log_file.write(earlier + (f"{RESUMED}{args.resume} with {' '.join(args.var)}\n"
                                       if earlier else ""))
+            # progress on the terminal: from the first contact, or at once when resumed
+            progress = Progress(float(variables.get("tend", 40e-9)),
+                                lambda text: print(text, flush=True),
+                                start=None if args.resume else "axisph contact:", every=30.0)
             result = run_lammps(HERE / "in.impact", variables, nprocs=args.np, cwd=out,
-                                timeout=None, log=log_file)
+                                timeout=None, log=log_file, on_line=progress)
         if args.resume and (out / RESUMED_DUMP).exists():
             # the frames from the restart file's time (this run's first thermo row) on
             # come from this run

@@ -313,6 +313,64 @@ def _stream(proc: subprocess.Popen, timeout: float | None, sink: TextIO | None,
     return "".join(lines), expired.is_set()
 
 
+class Progress:
+    """Reads a run's output lines as they arrive (``run_lammps(..., on_line=...)``) and
+    passes ``sink`` a line of simulated time, share of ``target`` and the time left, at
+    most every ``every`` seconds. The count starts at the line that begins with ``start``
+    (the deck's print at first contact), or at once if ``start`` is None (a resumed run);
+    the time is the thermo column ``Time``, and the time left is extrapolated from the
+    simulated time run since the count started."""
+
+    def __init__(self, target: float, sink: Callable[[str], None] | None,
+                 start: str | None = None, every: float = 5.0) -> None:
+        self.target, self.sink, self.marker, self.every = target, sink, start, every
+        self.started = start is None
+        self.clock0 = time.perf_counter() if self.started else None
+        self.t0: float | None = None
+        self.column: int | None = None
+        self.last: float | None = None
+
+    def __call__(self, line: str) -> None:
+        if self.sink is None:
+            return
+        words = line.split()
+        if self.marker is not None and line.startswith(self.marker):
+            self.started, self.clock0, self.t0 = True, time.perf_counter(), None
+            self.sink("first contact: clock reset to 0")
+            return
+        if words[:1] == ["Step"] and "Time" in words:
+            self.column = words.index("Time")
+            return
+        if not (self.started and self.column is not None and len(words) > self.column
+                and _is_number(words[0]) and _is_number(words[self.column])):
+            return
+        t, now = float(words[self.column]), time.perf_counter()
+        if self.t0 is None:
+            self.t0 = t
+        if self.last is not None and now - self.last < self.every:
+            return
+        self.last = now
+        elapsed, done = now - self.clock0, t - self.t0
+        share = t / self.target
+        left = (f", about {elapsed * (self.target - t) / done:.0f} s left"
+                if done > 0.0 and t < self.target else "")
+        self.sink(f"t = {duration(t)} of {duration(self.target)} ({100 * share:.1f} %), "
+                  f"{elapsed:.0f} s so far{left}")
+
+
+def duration(t: float) -> str:
+    """A simulated time in ns below 10 us, in us above."""
+    return f"{t * 1e9:.4g} ns" if t < 1e-5 else f"{t * 1e6:.4g} us"
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
+
+
 def _load_mpi() -> None:
     """Make the MPICH wheel's libmpi visible before liblammps is opened."""
     folder = mpi_library_dir()

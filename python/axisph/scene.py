@@ -27,7 +27,7 @@ import numpy as np
 from . import materials
 from .dump import Frame, read_dump
 from .impact import axis_column
-from .runner import run_lammps
+from .runner import Progress, duration, run_lammps
 from .thermo import thermo_tables
 
 # short names of the library's materials for the command line
@@ -174,7 +174,7 @@ class Scene:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
         (out / "in.scene").write_text(self.deck())
-        watcher = _Progress(self.time, progress)
+        watcher = Progress(self.time, progress, start="axisph scene: contact")
         start = clock.perf_counter()
         result = run_lammps("in.scene", nprocs=nprocs, cwd=out, log=out / "log.txt",
                             on_line=watcher, timeout=timeout)
@@ -324,58 +324,6 @@ def _deck(scene: Scene) -> str:
         target_temperature=target_temperature, wall_at=wall_at,
         nthermo=steps_per_line, outside=scene.outside, stiffness=scene.contact_stiffness,
         lost=" lost ignore" if scene.outside == "remove" else "")
-
-
-class _Progress:
-    """Reads the thermo lines as they arrive and reports simulated time, share of the
-    target time and the time left, at most every few seconds."""
-
-    EVERY = 5.0
-
-    def __init__(self, target: float, sink: Callable[[str], None] | None) -> None:
-        self.target, self.sink = target, sink
-        self.contact = False
-        self.start = self.last = None
-        self.time_col = None
-
-    def __call__(self, line: str) -> None:
-        if self.sink is None:
-            return
-        words = line.split()
-        if line.startswith("axisph scene: contact"):
-            self.contact = True
-            self.start = clock.perf_counter()
-            self.sink("first contact: clock reset to 0")
-            return
-        if words[:2] == ["Step", "Time"]:
-            self.time_col = 1
-            return
-        if not (self.contact and self.time_col and len(words) > 1 and _number(words[0])):
-            return
-        now = clock.perf_counter()
-        if self.last is not None and now - self.last < self.EVERY:
-            return
-        self.last = now
-        t = float(words[self.time_col])
-        share = t / self.target
-        elapsed = now - self.start
-        left = (f", about {elapsed * (1.0 - share) / share:.0f} s left" if share > 0.0
-                else "")
-        self.sink(f"t = {duration(t)} of {duration(self.target)} ({100 * share:.1f} %), "
-                  f"{elapsed:.0f} s so far{left}")
-
-
-def duration(t: float) -> str:
-    """A simulated time in ns below 10 us, in us above."""
-    return f"{t * 1e9:.4g} ns" if t < 1e-5 else f"{t * 1e6:.4g} us"
-
-
-def _number(word: str) -> bool:
-    try:
-        float(word)
-    except ValueError:
-        return False
-    return True
 
 
 ENERGY = re.compile(r"Fix axisph energy: change (\S+) less work of other forces (\S+) = drift "
