@@ -5,7 +5,7 @@
 
 Builds COMMIT (a git worktree in a temporary folder) and the working tree with CMake
 (Release, the same options as pip install), then runs, alternating between the two
-builds, the cold-spray impact (in.impact at the level given, 2 ns after contact, without
+builds, the cold-spray impact (in.impact at the level given, 2 ns after contact, with
 and without the artificial stress) and the lattice scenes of bench/performance.py (full physics
 and heat only), all on --np ranks.
 Prints the best loop time of each scene and build and their ratio (and writes them to

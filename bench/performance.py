@@ -663,7 +663,10 @@ def write_doc(args, lattice, scaling, l8, rows):
     lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
     lines += [
         "",
-        ("The level-8 goals are missed twice: no setting tried takes level 8 to 40 ns from the "
+        (f"Level 8 reaches 40 ns from the start at the deck's defaults (the full run above, "
+         f"{measured8['wall'] / 60:.0f} min; {'an earlier build' if measured8['saved'] else 'this build'}"
+         f"): the 30-minute goal is missed by the cost per step alone." if measured8 else
+         "The level-8 goals are missed twice: no setting tried takes level 8 to 40 ns from the "
          "start (the runs above), and at the measured cost per step the 40 ns would take the "
          "time in the table."),
     ]
@@ -768,9 +771,10 @@ def write_doc(args, lattice, scaling, l8, rows):
         sh = r["shares"]
         lines += [
             (f"Where the time goes, level {r['level']} on {r['nprocs']} ranks (LAMMPS's timing "
-             f"breakdown of that run): Modify {sh.get('Modify', 0):.1f} % (fix axisph: the "
-             f"kernel sums, strain rates and conduction it asks of the pair style, and the state "
-             f"update), Pair {sh.get('Pair', 0):.1f} % (the momentum pass), Neigh "
+             f"breakdown of that run): Pair {sh.get('Pair', 0):.1f} % (the pair passes: "
+             f"kernel sums, strain rates, conduction, momentum), Modify "
+             f"{sh.get('Modify', 0):.1f} % (fix axisph: the state update, checks and time "
+             f"step), Neigh "
              f"{sh.get('Neigh', 0):.1f} %, Comm {sh.get('Comm', 0):.1f} %, Output "
              f"{sh.get('Output', 0):.1f} %, Other {sh.get('Other', 0):.1f} %: communication "
              "is not what keeps the parallel efficiency below 1."),

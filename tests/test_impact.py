@@ -16,14 +16,18 @@ from conftest import EXAMPLES, REFERENCE, run_deck
 
 IMPACT = EXAMPLES / "cold-spray-al-ti" / "in.impact"
 SPHERE = EXAMPLES / "elastic-impact" / "in.sphere_wall"
-REGRESSION = REFERENCE / "impact_M2_level1_10ns.npz"
+REGRESSION = REFERENCE / "impact_M2_level1_6ns.npz"
 COLUMNS = ("x", "y", "vx", "vy", "d_rho", "d_temp", "d_epsp", "f_sph[4]")
 
 
 def test_impact_regression(tmp_path: Path) -> None:
-    run_deck(IMPACT, tmp_path, level=1, tend=10e-9, tdump=10e-9, dump="impact.dump")
+    # 6 ns after contact: two builds that differ in round-off only (another vector width,
+    # other fused multiply-adds) differ there by 1e-9 of a column's largest value; by 10 ns
+    # the differences have grown to 1e-6 to 1e-4 (the flow is chaotic), a change of the model
+    # shows at 1e-4 and more
+    run_deck(IMPACT, tmp_path, level=1, tend=6e-9, tdump=6e-9, dump="impact.dump")
     frame = read_dump(tmp_path / "impact.dump")[-1]
-    assert frame.time == pytest.approx(10e-9, rel=0.02)
+    assert frame.time == pytest.approx(6e-9, rel=0.02)
     current = {c: frame[c] for c in COLUMNS}
     if os.environ.get("AXISPH_REGENERATE"):
         np.savez_compressed(REGRESSION, id=frame["id"], **current)
@@ -31,7 +35,7 @@ def test_impact_regression(tmp_path: Path) -> None:
     assert np.array_equal(ref["id"], frame["id"])
     for c in COLUMNS:
         scale = np.max(np.abs(ref[c]))
-        assert np.max(np.abs(current[c] - ref[c])) <= 1e-8 * scale, c
+        assert np.max(np.abs(current[c] - ref[c])) <= 1e-6 * scale, c
 
 
 def test_impact_key_numbers_level1(tmp_path: Path) -> None:

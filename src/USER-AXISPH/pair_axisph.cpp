@@ -613,6 +613,20 @@ double PairAxisph::init_one(int, int)
   return kernel.cut;
 }
 
+namespace {
+
+// f^n of the artificial stress for an integer exponent 1 <= n <= MAX_ART_POWER, without
+// branches
+constexpr int MAX_ART_POWER = 8;
+inline double art_power(double f, int n)
+{
+  double p = 1.0;
+  for (int k = 0; k < MAX_ART_POWER; k++) p *= (k < n) ? f : 1.0;
+  return p;
+}
+
+}    // namespace
+
 /* ----------------------------------------------------------------------
    restart files: the settings, then each material and each pair of types
 ------------------------------------------------------------------------- */
@@ -889,6 +903,22 @@ bool PairAxisph::weights_current() const
 }
 
 /* ----------------------------------------------------------------------
+   the pair factor f^n of the artificial stress: by products for an integer
+   exponent up to MAX_ART_POWER; the kernel sums store it for the branch-free
+   momentum loop
+------------------------------------------------------------------------- */
+
+bool PairAxisph::art_integer_power() const
+{
+  return art_n == std::floor(art_n) && art_n <= MAX_ART_POWER;
+}
+
+bool PairAxisph::art_factor_cached() const
+{
+  return vector_loops && mech_flag && art_eps > 0.0 && art_integer_power();
+}
+
+/* ----------------------------------------------------------------------
    particle areas S_i, Shepard sums W~_i = sum_j w_ij S_j over all bodies
    and W_i over the own body, self term and mirror images included (eqs. 8,
    16); the moment matrix M_i = -sum_j S_j r_ij grad w_ij of the own body,
@@ -932,6 +962,8 @@ void PairAxisph::kernel_sums()
   bigint npairs = 0;
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
   geometry.resize(npairs);
+  const bool art = art_factor_cached();
+  art_factor.resize(art ? npairs : 0);
   bigint first_pair = 0;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -940,15 +972,16 @@ void PairAxisph::kernel_sums()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double *geom = geometry.data() + first_pair;
+    double *fn_of = art ? art_factor.data() + first_pair : nullptr;
 
     double sums[NACC];
     int ncontact;
     dispatch(
-        [&](auto general, auto mech, auto gate) {
-          weight_pairs<decltype(general)::value, decltype(mech)::value, decltype(gate)::value>(
-              i, jnum, jlist, geom, sums, ncontact);
+        [&](auto general, auto mech, auto gate, auto with_art) {
+          weight_pairs<decltype(general)::value, decltype(mech)::value, decltype(gate)::value,
+                       decltype(with_art)::value>(i, jnum, jlist, geom, fn_of, sums, ncontact);
         },
-        axisym && xi < cut, mech_flag != 0, gated != 0);
+        axisym && xi < cut, mech_flag != 0, gated != 0, art);
 
     // the self term and the particle's own mirror image
     double wself = w0 * vol[i];
@@ -1106,8 +1139,9 @@ struct MomentTerms {
 /* ----------------------------------------------------------------------
    the pairs of atom i for kernel_sums, each added to both atoms: into sums
    the terms of i (columns ACC_*), into wacc of the partners theirs, into
-   fdr_of (dw/dr)/r of each listed pair; ncontact counts the pairs with
-   other bodies within the support
+   fdr_of (dw/dr)/r of each listed pair (ART: into fn_of the pair factor
+   f^n of the artificial stress, without the mirror image); ncontact
+   counts the pairs with other bodies within the support
    GENERAL: with mirror images (i within the support of the axis)
    else without branches (vectorisable where the target scatters): a
      listed pair beyond the support has w = dw/dr = 0 and adds zeros
@@ -1115,9 +1149,9 @@ struct MomentTerms {
      body's particles that touched another body at the last evaluation
 ------------------------------------------------------------------------- */
 
-template <bool GENERAL, bool MECH, bool GATE>
-void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *sums,
-                              int &ncontact)
+template <bool GENERAL, bool MECH, bool GATE, bool ART>
+void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *fn_of,
+                              double *sums, int &ncontact)
 {
   const double *x = atom->x[0];
   const double *v = atom->v[0];
@@ -1132,6 +1166,8 @@ void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of,
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
   const double si = area[i];
   const double ti = GATE ? touched[i] : 0.0;
+  const double winv = 1.0 / art_wref;
+  const int npow = static_cast<int>(art_n);
 
   double w_all = 0.0, w_own = 0.0, mrr = 0.0, mzz = 0.0, mrz = 0.0;
   double gzz = 0.0, grr = 0.0, gzr = 0.0, grz = 0.0;
@@ -1149,6 +1185,7 @@ void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of,
     nother += (rsq < cutsq) ? other : 0;
     auto [w, fdr] = kern.eval(sqrt(rsq));
     fdr_of[jj] = fdr;
+    if (ART) fn_of[jj] = art_power(w * winv, npow);
     const double same = other ? 0.0 : 1.0;
 
     MomentTerms t{};
@@ -1558,16 +1595,6 @@ inline double artificial_flow(const double *pd, int a, int b, double rsq, double
   return coeff * rbar * root * (pd[pa + PD_T] - pd[pb + PD_T]) * fdr;
 }
 
-// f^n of the artificial stress for an integer exponent 1 <= n <= MAX_ART_POWER, without
-// branches
-constexpr int MAX_ART_POWER = 8;
-inline double art_power(double f, int n)
-{
-  double p = 1.0;
-  for (int k = 0; k < MAX_ART_POWER; k++) p *= (k < n) ? f : 1.0;
-  return p;
-}
-
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -1586,7 +1613,11 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   const double *pd = pass.pairdata;
   // the kernel value itself is needed by the artificial stress
   const bool art = FORCES && art_eps > 0.0 && !is_contact;
-  const double fn = art ? pow(kernel.value(sqrt(dr * dr + dz * dz)) / art_wref, art_n) : 0.0;
+  double fn = 0.0;
+  if (art) {
+    const double f = kernel.value(sqrt(dr * dr + dz * dz)) / art_wref;
+    fn = art_integer_power() ? art_power(f, static_cast<int>(art_n)) : pow(f, art_n);
+  }
   const double *r = art ? pass.art : nullptr;
   const Viscosity::Pair &visc = pass.viscosity;
   PairTerms t;
@@ -1785,9 +1816,9 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
   int **firstneigh = pairs.firstneigh;
 
   const double *geom = geometry.data();
+  const double *fn_of = art_factor_cached() ? art_factor.data() : nullptr;
   const PassData pass = pass_data();
-  const bool vectorise = vector_loops &&
-      (art_eps == 0.0 || (art_n == std::floor(art_n) && art_n <= MAX_ART_POWER));
+  const bool vectorise = vector_loops && (art_eps == 0.0 || fn_of != nullptr);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *contact_i = contact[type[i]];
@@ -1796,13 +1827,15 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double *fdr_of = geom;
+    const double *fn_i = fn_of;
     geom += jnum;
+    if (fn_of) fn_of += jnum;
 
     if ((!AXISYM || xi >= cut) && vectorise) {
       dispatch(
           [&](auto art, auto split, auto flow) {
             own_body_forces<AXISYM, CONSERVE, decltype(art)::value, decltype(split)::value,
-                            decltype(flow)::value>(i, jnum, jlist, fdr_of);
+                            decltype(flow)::value>(i, jnum, jlist, fdr_of, fn_i);
           },
           art_eps > 0.0, AXISYM && CONSERVE && xi < 2.0 * cut, alpha_u > 0.0);
       continue;
@@ -1845,7 +1878,8 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
 ------------------------------------------------------------------------- */
 
 template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW>
-void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of)
+void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
+                                 const double *fn_of)
 {
   const double *x = atom->x[0];
   const double *v = atom->v[0];
@@ -1857,9 +1891,6 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   double *sums = msum[0];
   const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   const Viscosity::Pair visc = viscosity->with_length(kernel.h);
-  const CubicSpline2D kern = kernel;
-  const double winv = 1.0 / art_wref;
-  const int npow = static_cast<int>(art_n);
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
   const double va = pd[NPD * i + PD_VOL];
 
@@ -1871,8 +1902,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const double dvr = v[3 * j] - vri, dvz = v[3 * j + 1] - vzi;
     const int jtype = type[j];
     const double fdr = contact_i[jtype] ? 0.0 : fdr_of[jj];
-    // the pair factor f^n of the artificial stress, f = w / w(dx); zero beyond the support
-    const double fn = ART ? art_power(kern.eval(sqrt(dr * dr + dz * dz)).w * winv, npow) : 0.0;
+    // the pair factor f^n of the artificial stress, f = w / w(dx), stored by the kernel sums
+    const double fn = ART ? fn_of[jj] : 0.0;
     const PairTerms t = pair_terms<AXISYM, CONSERVE, false, ART, SPLIT>(
         pd, art, i, j, dr, dz, dvr, dvz, fdr, fn, visc);
     const double vb = pd[NPD * j + PD_VOL];
@@ -1946,6 +1977,7 @@ void PairAxisph::finish_forces()
 double PairAxisph::memory_usage()
 {
   const double per_atom = 1.0 + NWORK + NSHEP + (mech_flag ? 1.0 + 3.0 + NPD : 0.0);
-  return (per_atom * nmax + (double) geometry.capacity()) * sizeof(double) +
+  return (per_atom * nmax + (double) (geometry.capacity() + art_factor.capacity())) *
+      sizeof(double) +
       (double) contact_pairs.capacity() * sizeof(ContactPair) + packed.memory_usage();
 }

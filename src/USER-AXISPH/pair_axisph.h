@@ -107,6 +107,7 @@ class PairAxisph : public Pair {
   double **pairdata;  // per-atom data of the momentum pair loop (PD_*)
   Axisph::PackedPairs packed;      // the listed pairs within the support, built by kernel_sums
   std::vector<double> geometry;    // (dw/dr)/r of each packed pair
+  std::vector<double> art_factor;  // f^n of the artificial stress of each packed pair
   std::vector<unsigned char> apart;    // 1: a torn particle (torn erode), in no pair
   // pairs of different bodies in the neighbour list, with their index into geometry
   struct ContactPair {
@@ -131,9 +132,11 @@ class PairAxisph : public Pair {
   bool weights_current() const;
   void kernel_sums();
   void finish_kernel_sums();
-  template <bool GENERAL, bool MECH, bool GATE>
-  void weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *sums,
-                    int &ncontact);
+  bool art_integer_power() const;
+  bool art_factor_cached() const;
+  template <bool GENERAL, bool MECH, bool GATE, bool ART>
+  void weight_pairs(int i, int jnum, const int *jlist, double *fdr_of, double *fn_of,
+                    double *sums, int &ncontact);
   void invert_moments(double *l) const;
   void update_pairdata();
   void strain_rates();
@@ -156,7 +159,8 @@ class PairAxisph : public Pair {
   void interact(const PassData &pass, int a, int b, bool image, double dr, double dz,
                 double dvr, double dvz, bool is_contact, bool both, double fdr);
   template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW>
-  void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of);
+  void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
+                       const double *fn_of);
   void finish_forces();
 };
 
