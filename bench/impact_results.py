@@ -139,11 +139,16 @@ def main() -> None:
                          "examples/cold-spray-al-ti/run.py for them first")
     finest = max(args.levels)
     fine = load(f"M2-level{finest}")
+    # the figures of the finest run that reached 40 ns (their last panels are at 40 ns)
+    complete = [lv for lv in args.levels
+                if not load(f"M2-level{lv}").get("stopped")
+                and load(f"M2-level{lv}").get("t_end_ns", 0.0) >= 39.9]
+    pictured = max(complete) if complete else finest
 
     figs = args.doc.parent / "figures"
     figs.mkdir(parents=True, exist_ok=True)
     for name in ("fig6_profiles", "fig7_stress", "fig8_temperature", "fig9_plastic"):
-        made = OUT / f"M2-level{finest}" / f"{name}.png"
+        made = OUT / f"M2-level{pictured}" / f"{name}.png"
         if made.is_file():
             shutil.copy(made, figs / f"impact_{name}.png")
         else:
@@ -194,7 +199,7 @@ def main() -> None:
              "on 2 ranks here (docs/performance.md)."),
             "",
         ]),
-        f"## Figures (level {finest})",
+        f"## Figures (level {pictured})",
         "",
         "![u(z) on the axis and T(z) at r*](figures/impact_fig6_profiles.png)",
         "![sig_zz](figures/impact_fig7_stress.png)",

@@ -521,6 +521,13 @@ def write_doc(args, lattice, scaling, l8, rows):
                      f"/usr/bin/time): {whole['ended']}. {whole['note']}"),
                     "",
                 ]
+            now = run.get("full_defaults")
+            if now:
+                lines += [
+                    (f"Run from the start at the deck's defaults (`{now['command']}`, commit "
+                     f"{now['commit']}): {now['ended']}. {now['note']}"),
+                    "",
+                ]
             for again in run.get("full_pmin_resumed", []):
                 lines += [
                     (f"Resumed from that run's restart file at step {again['first_step']} with "
@@ -795,11 +802,17 @@ def write_doc(args, lattice, scaling, l8, rows):
 
 # what each saved comparison of two builds (docs/data/compare-builds*.json) measured
 COMPARE_TITLES = {
+    "3707695": "the build before the stored pair factor of the artificial stress",
     "5a0e9de": "the build before the branch-free pair loops",
     "a555195": "the build before the branch-free artificial stress and the smaller reverse "
                "communication",
 }
 COMPARE_NOTES = {
+    ("3707695", 1): (
+        "The stored pair factor of the artificial stress (the momentum loop no longer "
+        "evaluates the kernel again) changes the default impact by 1.03, within the spread "
+        "of this machine: the scenes whose code did not change moved by 0.80 to 1.09 in the "
+        "same run (other jobs shared the machine). No gain is measurable at this size."),
     ("a555195", 2): (
         "The smaller reverse communication (3 or 5 of the 9 momentum columns instead of 9) "
         "changes nothing measurable on 2 ranks (impact 1.01); with the artificial stress in "

@@ -59,12 +59,17 @@ def figures(frames, log, out: Path, tag: str) -> None:
     dx, t0 = log["dx"], log["t0"]
     at = {t: frame_at(frames, t0 + t * 1e-9) for t in (10, 20, 30, 40)}
 
+    def when(t: int) -> str:
+        """The time of the frame shown for t ns (earlier for a run that stopped before)."""
+        return f"{(at[t].time - t0) * 1e9:.0f} ns"
+
+
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for t in (10, 20, 40):
         f = at[t]
         axis = f["x"] < dx
         order = np.argsort(f["y"][axis])
-        axes[0].plot(f["y"][axis][order] * 1e6, f["vy"][axis][order], ".-", ms=3, label=f"{t} ns")
+        axes[0].plot(f["y"][axis][order] * 1e6, f["vy"][axis][order], ".-", ms=3, label=when(t))
     axes[0].set_xlabel("z (um), on the axis")
     axes[0].set_ylabel("u = v_z (m/s)")
     axes[0].legend(fontsize=8)
@@ -85,7 +90,7 @@ def figures(frames, log, out: Path, tag: str) -> None:
         axis = f["x"] < dx
         order = np.argsort(f["y"][axis])
         axes[0].plot(f["y"][axis][order] * 1e6, f["f_sph[4]"][axis][order] / 1e9, ".-", ms=3,
-                     label=f"{t} ns")
+                     label=when(t))
     axes[0].set_xlabel("z (um), on the axis")
     axes[0].set_ylabel("sig_zz (GPa)")
     axes[0].legend(fontsize=8)
@@ -101,7 +106,7 @@ def figures(frames, log, out: Path, tag: str) -> None:
     shared = (min(np.min(at[t]["d_temp"]) for t in (10, 20, 40)) - T_C,
               max(np.max(at[t]["d_temp"]) for t in (10, 20, 40)) - T_C)
     for ax, t in zip(axes, (10, 20, 40)):
-        field(ax, at[t], at[t]["d_temp"] - T_C, f"T at {t} ns", "inferno", "C", limits=shared)
+        field(ax, at[t], at[t]["d_temp"] - T_C, f"T at {when(t)}", "inferno", "C", limits=shared)
     fig.suptitle(f"{tag}: temperature (paper Fig. 8)")
     fig.tight_layout()
     fig.savefig(out / "fig8_temperature.png", dpi=120)
