@@ -469,3 +469,38 @@ def test_cavitating_disc_keeps_energy(tmp_path: Path) -> None:
     assert np.all(pmin >= -1e9) and np.min(pmin) < -0.9e9
     # measured: +0.30 % of the initial kinetic energy
     assert np.max(np.abs(total - total[0])) < 0.01 * kinetic[0]
+
+
+LONE = preamble("0.5e-6", (0, 40, 0, 12),
+                atoms=("region blk block 0 10 0 10 INF INF\n"
+                       "create_atoms 1 region blk\n"
+                       "{lone}")) + """
+fix sph all axisph planar 0.5e-6
+pair_style axisph
+pair_coeff 1 1 """ + pair_coeff_keywords(AL) + """
+velocity all set 0 -10 0 units box
+{push}
+thermo_style custom step f_sph[1]
+thermo_modify format float %.17g
+thermo 1
+run 3
+"""
+
+
+def test_a_particle_alone_does_not_set_the_time_step(tmp_path: Path) -> None:
+    # a particle with no neighbour of any body flies freely: its speed (20 km/s) must not
+    # shorten the step of the block, which it would as a signal speed |v| + c
+    steps = {}
+    for name, lone, push in (
+            ("block", "", ""),
+            ("with lone", ("create_atoms 1 single 17.5e-6 2.5e-6 0 units box\n"
+                           "group lone id 101"),
+             "velocity lone set -2e4 0 0 units box")):
+        run = tmp_path / name.replace(" ", "_")
+        run.mkdir()
+        result = run_text(LONE.format(lone=lone, push=push), run)
+        assert result.returncode == 0, result.output[-2000:]
+        rows = [line.split() for line in result.output.splitlines()]
+        steps[name] = [float(r[1]) for r in rows if len(r) == 2 and r[0] in "0123"]
+    assert len(steps["block"]) == 4
+    assert steps["with lone"] == pytest.approx(steps["block"], rel=1e-12)

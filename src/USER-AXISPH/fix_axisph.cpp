@@ -1256,7 +1256,10 @@ void FixAxisph::update_timestep()
     const Material &m = (*mat)[type[i]];
     // a torn particle (torn erode) is in no pair: it flies freely and limits nothing
     if (tear_erode && m.stretched_below(rho[i], temp[i], rho_lo)) continue;
-    if (mech) {
+    // a particle alone (no neighbour of any body: its Shepard sum is about its own term)
+    // flies freely, and the signal speed of its flight limits nothing
+    const bool alone = wtilde[i] < Axisph::FEW_NEIGHBOURS;
+    if (mech && !alone) {
       const double speed = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1]);
       const double signal = speed + m.sound_speed(rho[i], temp[i]) + terms[i][T_SIGNAL];
       local[0] = std::min(local[0], h / signal);
