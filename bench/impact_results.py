@@ -138,11 +138,11 @@ def main() -> None:
         raise SystemExit(f"no key_numbers.json for {', '.join(missing)} in {OUT}: run "
                          "examples/cold-spray-al-ti/run.py for them first")
     finest = max(args.levels)
-    fine = load(f"M2-level{finest}")
+    runs = dict(zip(args.levels, (d for _, d in cols)))
+    fine = runs[finest]
     # the figures of the finest run that reached 40 ns (their last panels are at 40 ns)
-    complete = [lv for lv in args.levels
-                if not load(f"M2-level{lv}").get("stopped")
-                and load(f"M2-level{lv}").get("t_end_ns", 0.0) >= 39.9]
+    complete = [lv for lv, d in runs.items()
+                if not d.get("stopped") and d.get("t_end_ns", 0.0) >= 39.9]
     pictured = max(complete) if complete else finest
 
     figs = args.doc.parent / "figures"

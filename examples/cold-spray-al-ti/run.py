@@ -63,7 +63,6 @@ def figures(frames, log, out: Path, tag: str) -> None:
         """The time of the frame shown for t ns (earlier for a run that stopped before)."""
         return f"{(at[t].time - t0) * 1e9:.0f} ns"
 
-
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for t in (10, 20, 40):
         f = at[t]

@@ -1616,7 +1616,7 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   double fn = 0.0;
   if (art) {
     const double f = kernel.value(sqrt(dr * dr + dz * dz)) / art_wref;
-    fn = art_integer_power() ? art_power(f, static_cast<int>(art_n)) : pow(f, art_n);
+    fn = pass.art_npow ? art_power(f, pass.art_npow) : pow(f, art_n);
   }
   const double *r = art ? pass.art : nullptr;
   const Viscosity::Pair &visc = pass.viscosity;
@@ -1679,7 +1679,8 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
 PairAxisph::PassData PairAxisph::pass_data() const
 {
   return {pairdata[0], art_eps > 0.0 ? rart[0] : nullptr, msum[0],
-          viscosity->with_length(kernel.h), alpha_u, force->newton_pair, atom->nlocal};
+          viscosity->with_length(kernel.h), alpha_u, force->newton_pair, atom->nlocal,
+          art_integer_power() ? static_cast<int>(art_n) : 0};
 }
 
 /* ----------------------------------------------------------------------

@@ -151,6 +151,7 @@ class PairAxisph : public Pair {
     Axisph::Viscosity::Pair viscosity;
     double alpha_u;
     int newton_pair, nlocal;
+    int art_npow;    // the integer exponent of the artificial stress, 0: pow()
   };
   PassData pass_data() const;
   template <bool AXISYM, bool CONSERVE, bool FORCES> void contact_pass();
