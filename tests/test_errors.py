@@ -192,6 +192,9 @@ TRICLINIC = deck().replace("region box block 0 8 0 8 -0.5 0.5",
                            "region box prism 0 8 0 8 -0.5 0.5 1 0 0")
 CASES.update({
     "duplicated atoms": (deck(fix="create_atoms 1 box\n" + FIX), "an atom created twice?"),
+    "atom created twice between runs": (
+        deck(run="run 1\ncreate_atoms 1 single 0.2e-6 0.2e-6 0 units box\nrun 1\n"),
+        "an atom created twice?"),
     "spacing ten times the lattice": (deck(fix=FIX.replace("0.4e-6", "4e-6")),
                                       "do not match the spacing 4e-06 of fix axisph"),
     "spacing far below the lattice": (deck(fix=FIX.replace("0.4e-6", "1e-30")),

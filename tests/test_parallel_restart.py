@@ -104,6 +104,28 @@ def test_restart_keeps_the_simulated_time(tmp_path: Path) -> None:
     assert np.array_equal(resumed["Time"], straight["Time"])
 
 
+def test_restart_with_atoms_brought_together_resumes(tmp_path: Path) -> None:
+    """A state the run brought about, two lone atoms beside the bodies at one place (as
+    fragments flying through each other are), is resumed from its restart file as the run
+    itself went on (LAMMPS refuses create_atoms after read_restart; the checksum of fix
+    axisph refuses atoms changed or deleted)."""
+    setup = preamble("0.4e-6", (0, 20, -20, 20), types=2, skin="0.08e-6", map_array=True,
+                     origin="0.5 0.5 0",
+                     atoms="region al block 0 10 0 20 -0.5 0.5\n"
+                           "region ti block 0 10 -20 0 -0.5 0.5\n"
+                           "create_atoms 1 region al\n"
+                           "create_atoms 2 region ti\n"
+                           "create_atoms 1 single 6.2e-6 0.2e-6 0 units box\n"
+                           "create_atoms 1 single 6.2e-6 2.2e-6 0 units box")
+    together = "set atom $(count(all)) y 0.2e-6\n"
+    first = setup + STYLES + INIT + "run 5\n" + together + "run 5\nwrite_restart two.restart\n"
+    result = run_text(first, tmp_path, name="in.first")
+    assert result.returncode == 0 and not result.error, result.output[-2000:]
+    second = "read_restart two.restart\nneighbor 0.08e-6 bin\n" + STYLES + "run 5\n"
+    resumed = run_text(second, tmp_path, name="in.second")
+    assert resumed.returncode == 0 and not resumed.error, resumed.output[-2000:]
+
+
 REGRESSION = REFERENCE / "h3_axisymmetric_0.4um.dump"
 
 

@@ -162,6 +162,7 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   force_reneighbor = 1;
   next_reneighbor = -1;
   resumed = has_step = false;
+  natoms_restart = 0;
   checksum_due = false;
   checksum_file = 0;
   energy0 = work_other = kinetic_max = energy_scale = drift = 0.0;
@@ -309,6 +310,7 @@ void FixAxisph::restart(char *buf)
   heat_viscous = list[1];
   heat_sliding = list[2];
   resumed = true;
+  natoms_restart = atom->natoms;
   has_step = list[7] != 0.0;
   // the simulated time: LAMMPS's restart header keeps the time of the last change of the
   // step, not of the step written, when the step stayed the same since
@@ -322,6 +324,13 @@ void FixAxisph::restart(char *buf)
   if (comm->me == 0)
     utils::logmesg(lmp, "Fix axisph: heat of viscosity and sliding restored from the restart "
                         "file\n");
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixAxisph::resumed_run() const
+{
+  return resumed && atom->natoms == natoms_restart;
 }
 
 /* ----------------------------------------------------------------------

@@ -65,6 +65,8 @@ class FixAxisph : public Fix {
   double *contact_state() const { return custom(idx_contact); }
 
   bool axisymmetric() const { return axisym; }
+  // true from read_restart to the end of the setup of the next run, if no atoms were added
+  bool resumed_run() const;
   double spacing() const { return dx; }
   // true if the conduction of a step takes several stages with the weights of the step
   bool super_stepping() const { return heat_scheme != EXPLICIT; }
@@ -144,6 +146,7 @@ class FixAxisph : public Fix {
   double torn;                          // of them torn (below rho_lo)
   double tau_contact;                   // time step limit of the contact stiffness
   bool resumed;                         // read from a restart file, no run since
+  bigint natoms_restart;                // atoms when the restart record was read
   bool has_step;                        // the fix has set the time step (or its file had)
   bool checksum_due;                    // a restart checksum waits for the state
   uint64_t checksum_file;               // checksum of the state the restart file holds

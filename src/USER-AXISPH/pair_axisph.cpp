@@ -124,6 +124,7 @@ PairAxisph::PairAxisph(LAMMPS *lmp) :
   heat_flag = mech_flag = any_contact = kernel_contact = gated = static_positions = 0;
   spacing = touch_threshold = 0.0;
   weights_step = -1;
+  natoms_checked = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -851,7 +852,7 @@ void PairAxisph::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_work_arrays();
-  if (update->setupflag) check_coincident();
+  if (update->setupflag && atom->natoms > natoms_checked) check_coincident();
   if (!weights_current()) {
     // the kernel sums find the particles that touch another body and weigh those of the
     // last evaluation; at the start of a run they are found first
@@ -868,12 +869,17 @@ void PairAxisph::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   at the start of a run: no two atoms at the same place (an atom created
-   twice), which the sums would take as one particle of twice the mass
+   at the start of the first run with new atoms: no two atoms at the same
+   place (an atom created twice), which the sums would take as one particle of
+   twice the mass.  Atoms read from a restart file are those the run wrote
+   (fix axisph checks their checksum): fragments flying through each other
+   may be at one place there, as they were in the run, which went on.
 ------------------------------------------------------------------------- */
 
-void PairAxisph::check_coincident() const
+void PairAxisph::check_coincident()
 {
+  natoms_checked = atom->natoms;
+  if (fix->resumed_run()) return;
   double **x = atom->x;
   const double tiny = COINCIDENT * spacing;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -884,10 +890,8 @@ void PairAxisph::check_coincident() const
       const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
       if (dr * dr + dz * dz < tiny * tiny)
         error->one(FLERR, "Pair style axisph: atoms {} and {} are {:.3g} apart at ({}, {}), less "
-                   "than {} spacings: an atom created twice? (in a restart file: particles "
-                   "that the run had brought together, a sign that it was becoming unstable)",
-                   atom->tag[i], atom->tag[j], sqrt(dr * dr + dz * dz), x[i][0], x[i][1],
-                   COINCIDENT);
+                   "than {} spacings: an atom created twice?", atom->tag[i], atom->tag[j],
+                   sqrt(dr * dr + dz * dz), x[i][0], x[i][1], COINCIDENT);
     }
   }
 }

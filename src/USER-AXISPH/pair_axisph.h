@@ -92,6 +92,7 @@ class PairAxisph : public Pair {
   double art_wref;         // kernel value at one spacing, the scale of f = w / w(dx)
   double spacing;          // particle spacing: particles of two bodies touch at this distance
   bigint weights_step;     // step at which the kernel sums were last computed
+  bigint natoms_checked;   // atoms at the last check for coincident atoms
   std::unique_ptr<Axisph::Conduction> conduction;
 
   // work arrays of owned and ghost atoms
@@ -126,7 +127,7 @@ class PairAxisph : public Pair {
   void parse_contact(int narg, char **arg, int ilo, int ihi, int jlo, int jhi, bool is_contact);
   void setup_pairs_of_types();
 
-  void check_coincident() const;
+  void check_coincident();
 
   // the passes of one step, in order
   bool weights_current() const;
