@@ -389,16 +389,317 @@ def redesign_lines() -> list:
     return lines + [""]
 
 
+HISTORY = DOCS / "level8-runs.md"
+# the level-8 runs of docs/data/level8-full-run.json, in the order they were made
+HISTORY_RUNS = (
+    (None, "from the start, the paper's model (no tensile cutoff)"),
+    ("resumed_artstress", "resumed at step 5000 with the artificial stress 0.3"),
+    ("resumed_pmin_constant", "resumed at step 5000, tensile cutoff -2 GPa held in the voids"),
+    ("resumed_pmin", "resumed at step 5000, tensile cutoff with the separation law"),
+    ("full_pmin_unsplit", "from the start, tensile cutoff, step into cavitation not split"),
+    ("full_pmin", "from the start, tensile cutoff, step into cavitation split"),
+)
+
+
+def history_table(run: dict) -> list:
+    """One row per level-8 run: its setting, build, the time it reached and how it ended."""
+    rows = ["| run | commit | reached (ns after contact) | end |", "|---|---|---|---|"]
+
+    def row(what, entry):
+        reached = entry.get("time_after_contact_ns", entry.get("reached_ns", float("nan")))
+        end = entry.get("stopped") or ("reached 40 ns" if reached >= 40.0 else
+                                       entry.get("ended", "").split(":")[0])
+        commit = str(entry.get("commit", "")).split(" ")[0]
+        rows.append(f"| {what} | {commit} | {reached:.1f} | {end} |")
+
+    for key, what in HISTORY_RUNS:
+        entry = run if key is None else run.get(key)
+        if entry:
+            row(what, entry)
+    for again in run.get("full_pmin_resumed", []):
+        row(f"the last one resumed at step {again['first_step']} with {again['change']}", again)
+    return rows
+
+
+def write_history(run: dict) -> None:
+    """docs/level8-runs.md: the runs of level 8 that led to the present defaults."""
+    lines = [
+        "# Level 8: the runs before the defaults",
+        "",
+        ("Each run of the paper's finest level (368 196 particles, 2 ranks) that stopped, or "
+         "that needed a setting the deck's defaults now include. The run at the present "
+         "defaults, which reaches 40 ns, is on [performance.md](performance.md); the key "
+         "numbers on [results-impact.md](results-impact.md)."),
+        "",
+    ] + history_table(run) + [""]
+    per_step = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"])
+    steps40 = 40e-9 / run["time_step_s"]
+    lines += [
+        (f"The full run (`{run['command']}`, commit {run['commit']}, {run['date']}) "
+         f"stopped after {run['wall_s'] / 60:.1f} minutes, at "
+         f"{run['time_after_contact_ns']:.1f} ns after contact (step "
+         f"{run['steps_after_contact']} after contact), on the density check: "
+         f"'{run['stopped']}'. In the last dump before (20 ns) that atom is "
+         f"{run['atom_at_20ns']}. Up to there a step cost {per_step:.3f} s on "
+         f"average; the 40 ns (about {steps40:.0f} steps of {run['time_step_s']:.3g} s) "
+         f"would take about {per_step * steps40 / 60:.0f} minutes at that cost. The "
+         "jet is the one of the level-7 run (236 particles beyond the plate rim at 40 ns, "
+         "docs/results-impact.md) and of the sphere on a rigid wall at 0.1 um "
+         "(docs/verification-mechanics.md); at level 8 its tip thins until a particle "
+         "separates."),
+        "",
+    ]
+    if "resumed" in run:
+        lines += [run["resumed"] + ": the density check caught a real instability of "
+                  "the jet tip, not a state that a wider check would let pass. "
+                  + run.get("resumed_qmin", "") + ".", ""]
+    art = run.get("resumed_artstress")
+    if art:
+        lines += [
+            (f"Resumed from the same restart file with the artificial stress "
+             f"(`{art['command']}`, commit {art['commit']}): it passes the first stop "
+             f"and reaches {art['time_after_contact_ns']:.1f} ns, steps "
+             f"{art['first_step']} to {art['last_step']} in {art['wall_s'] / 60:.1f} "
+             f"minutes ({art['wall_s'] / (art['last_step'] - art['first_step']):.3f} s "
+             f"per step; {art['loop']}), where it stops: '{art['stopped']}'. "
+             f"{art['note']}"),
+            "",
+        ]
+        if "per_step_vector_s" in art:
+            lines += [
+                (f"The cost per step at level 8 from the same restart file, 2 ranks "
+                 f"(`{art['per_step_command']}`, commit {art['per_step_commit']}): "
+                 f"{art['per_step_vector_s']:.3f} s with the artificial stress in the "
+                 f"branch-free loop, {art['per_step_plain_s']:.3f} s without it."),
+                "",
+            ]
+    for key in ("resumed_pmin_constant", "resumed_pmin"):
+        cut = run.get(key)
+        if cut:
+            lines += [
+                (f"Resumed from the same restart file with the tensile cutoff "
+                 f"(`{cut['command']}`, commit {cut['commit']}; {cut['model']}): steps "
+                 f"{cut['first_step']} to {cut['last_step']}, "
+                 f"{cut['time_after_contact_ns']:.1f} ns after contact: {cut['ended']}. "
+                 f"{cut['note']}"),
+                "",
+            ]
+    first, whole = run.get("full_pmin_unsplit"), run.get("full_pmin")
+    if first:
+        lines += [
+            (f"Run from the start with the tensile cutoff (`{first['command']}`, commit "
+             f"{first['commit']}): stopped after {first['wall_s'] / 60:.1f} minutes at "
+             f"step {first['stopped_step']}, {first['time_after_contact_ns']:.2f} ns "
+             f"after contact: '{first['stopped']}'. {first['note']}"),
+            "",
+        ]
+    if whole:
+        lines += [
+            (f"Run from the start with the step into cavitation split "
+             f"(`{whole['command']}`, commit {whole['commit']}; wall time by "
+             f"/usr/bin/time): {whole['ended']}. {whole['note']}"),
+            "",
+        ]
+    for again in run.get("full_pmin_resumed", []):
+        lines += [
+            (f"Resumed from that run's restart file at step {again['first_step']} with "
+             f"{again['change']} (`{again['command']}`, commit {again['commit']}): "
+             f"{again['ended']}"),
+            "",
+        ]
+    lines += [("Written by `python bench/performance.py` (or `--from-json`) from "
+               "docs/data/level8-full-run.json."), ""]
+    HISTORY.write_text("\n".join(lines))
+
+
+def defaults_run_lines(now) -> list:
+    """The level-8 run at the deck's defaults: from the start, and its resumed part."""
+    if not now:
+        return []
+    lines = [(f"Run from the start at the deck's defaults (`{now['command']}`, commit "
+              f"{now['commit']}): {now['ended']}. {now['note']}")]
+    again = now.get("resumed")
+    if again:
+        lines[0] += (f" Resumed from its restart file at step {again['first_step']} "
+                     f"(`{again['command']}`, commit {again['commit']}): {again['ended']}")
+    return lines + [""]
+
+
+def level8_wall(rows) -> tuple:
+    """Wall time of level 8 to 40 ns at the deck's defaults and how it was obtained: the
+    run from the start and its resumed part, or the ladder's level-8 row."""
+    full = DATA / "level8-full-run.json"
+    now = json.loads(full.read_text()).get("full_defaults", {}) if full.exists() else {}
+    again = now.get("resumed", {})
+    if again.get("reached_ns", 0.0) >= 40.0:
+        return (now["wall_to_restart_s"] + again["wall_s"],
+                (f"from the start to step {again['first_step']} "
+                 f"({now['wall_to_restart_s'] / 60:.0f} min, commit {now['commit']}), resumed "
+                 f"from its restart file there to 40 ns ({again['wall_s'] / 60:.0f} min, "
+                 f"commit {again['commit']})"),
+                f"`{now['command']}`, then the same with `--resume a`")
+    measured8 = next((r for r in rows if r["level"] == 8), None)
+    if measured8:
+        return measured8["wall"], "one run from the start", measured8.get("commit", "")
+    return float("nan"), "no run at the defaults reached 40 ns", ""
+
+
+def performance_goals(bench, lattice, s, l8, rows) -> list:
+    """The goal table: goal, measured value, its share of the goal (1 or more: met), the
+    command that measured it."""
+    ul = next(r for r in lattice if r["name"].startswith("smd/ulsph"))
+    heat_peer = next(r for r in lattice if r["name"].startswith("sph/heat"))
+    full = next(r for r in lattice if r["name"].startswith("axisph full"))
+    mech = next(r for r in lattice if r["name"].startswith("axisph mechanics"))
+    heat = next(r for r in lattice if r["name"].startswith("axisph heat"))
+    coarse = [r for r in rows if r["level"] <= 7]
+    ladder_wall = sum(r["wall"] for r in coarse)
+    l8_wall, l8_how, l8_command = level8_wall(rows)
+    level6_path = scaling_limits_path(6)
+    level6 = json.loads(level6_path.read_text()) if level6_path.exists() else None
+    this = f"`{bench}`"
+    goals = [
+        ("full physics >= 2.0 M particle-steps/s/core (impact level 5, 1 rank)",
+         f"{s[1]['rate'] / 1e6:.2f} M", s[1]["rate"] / 2e6, this),
+        ("full physics >= 3 x smd/ulsph (lattice, 1 rank)",
+         f"{full[1]['rate'] / ul[1]['rate']:.2f} x", full[1]["rate"] / ul[1]["rate"] / 3.0, this),
+        ("heat only >= 3 x sph/heatconduction (lattice, 1 rank)",
+         f"{heat[1]['rate'] / heat_peer[1]['rate']:.2f} x",
+         heat[1]["rate"] / heat_peer[1]["rate"] / 3.0, this),
+        ("mechanics only >= 1.2 x the full rate (lattice, 1 rank)",
+         f"{mech[1]['rate'] / full[1]['rate']:.2f} x", mech[1]["rate"] / full[1]["rate"] / 1.2,
+         this),
+    ]
+    if level6:
+        goals.append((
+            "2 ranks >= 0.90 parallel efficiency (impact level 6)",
+            (f"{level6['efficiency']:.2f} (best of {len(level6['runs']['alone'])}; median "
+             f"{median_efficiency(level6):.2f}; the machine's two-busy-core factor "
+             f"{level6['machine']:.2f})"), level6["efficiency"] / 0.9, f"`{level6['command']}`"))
+    goals.append(("2 ranks >= 0.90 parallel efficiency (impact level 5)",
+                  f"{s['efficiency']:.2f}", s["efficiency"] / 0.9, this))
+    if l8:
+        goals.append(("memory <= 1.5 kB per particle (level 8)",
+                      (f"{l8['bytes_per_particle']:.0f} bytes (largest process "
+                       f"{l8['peak_rss_mb']:.0f} MB resident)"),
+                      1536.0 / l8["bytes_per_particle"], this))
+    goals += [
+        ("level 8 to 40 ns at the defaults in < 30 min (2 ranks, a full run)",
+         f"{l8_wall / 60:.0f} min: {l8_how}", 1800.0 / l8_wall, l8_command),
+        ("the ladder 1-8 with conduction in < 60 min",
+         (f"{(ladder_wall + l8_wall) / 60:.0f} min (levels 1-{coarse[-1]['level']}: "
+          f"{ladder_wall / 60:.0f} min)"), 3600.0 / (ladder_wall + l8_wall),
+         "`python bench/impact_ladder.py` (table below)"),
+    ]
+    lines = ["| goal | measured | share of the goal | | command |", "|---|---|---|---|---|"]
+    for goal, measured, share, command in goals:
+        lines.append(f"| {goal} | {measured} | {share:.2f} | {'met' if share >= 1.0 else 'missed'}"
+                     f" | {command} |")
+    return lines + ["", ("Share of the goal: the measured value over the goal (the goal over "
+                         "the measured value for times and memory); 1 or more meets it.")]
+
+
+def step_growth_lines(level: int = 8) -> list:
+    """Where a step's cost grows from just after contact to late in the run
+    (docs/data/step-cost-growth-level<L>.json of bench/step_cost_growth.py)."""
+    path = DATA / f"step-cost-growth-level{level}.json"
+    if not path.exists():
+        return []
+    d = json.loads(path.read_text())
+    early, late = d["early"], d["late"]
+
+    def per_step(run, name):
+        return run["timers_last_s"].get(name, 0.0) / run["last_steps"]
+
+    def work(run):
+        return [sum(r.values()) / d["rate_hz"] for r in run["samples_per_step"]]
+
+    lines = [
+        f"### Why a level-{level} step costs more late in the run",
+        "",
+        (f"`{d['command']}` (commit {d['commit']}; early: the first steps from the start, "
+         "late: steps resumed from the restart file; both on 2 ranks, perf samples of each "
+         "rank in the plugin, LAMMPS and libm):"),
+        "",
+        "| | early | late | late / early |",
+        "|---|---|---|---|",
+    ]
+    rows = [("time per step of the last run (s)", early["per_step_last_s"],
+             late["per_step_last_s"])]
+    rows += [(f"{name} per step (s)", per_step(early, name), per_step(late, name))
+             for name in ("Pair", "Neigh", "Comm", "Modify")]
+    rows += [("atoms", early["atoms"], late["atoms"]),
+             ("neighbours per atom (half list)", early["neighbours_per_atom"],
+              late["neighbours_per_atom"]),
+             ("neighbour-list builds per step", early["builds_per_step"],
+              late["builds_per_step"])]
+    for name in ("Nghost", "Neighs"):
+        if name in early["per_rank_ave_max_min"] and name in late["per_rank_ave_max_min"]:
+            rows.append((f"{name} per rank, largest / average",
+                         early["per_rank_ave_max_min"][name][1]
+                         / early["per_rank_ave_max_min"][name][0],
+                         late["per_rank_ave_max_min"][name][1]
+                         / late["per_rank_ave_max_min"][name][0]))
+    we, wl = work(early), work(late)
+    rows += [("work per step, rank 0 / rank 1 (s)", f"{we[0]:.3f} / {we[1]:.3f}",
+              f"{wl[0]:.3f} / {wl[1]:.3f}")]
+    for label, a, b in rows:
+        if isinstance(a, str):
+            lines.append(f"| {label} | {a} | {b} | |")
+        else:
+            lines.append(f"| {label} | {a:.4g} | {b:.4g} | {b / a:.2f} |" if a else
+                         f"| {label} | {a:.4g} | {b:.4g} | |")
+    def seconds(run, *parts):
+        """Samples per step in functions whose name holds one of ``parts``, as seconds per
+        step of one rank."""
+        return sum(v for r in run["samples_per_step"] for k, v in r.items()
+                   if any(part in k for part in parts)) / d["rate_hz"] / 2.0
+
+    builds = ("NPairBin", "PackedPairs::build")
+    loops = ("weight_pairs", "own_body_forces", "Conduction::", "contact_forces")
+    fast = d.get("fast_particles", [])
+    flying = max(fast, key=lambda f: f["above_2000"]) if fast else None
+    times = ", ".join(f"{f['time_ns']:.0f}" for f in fast
+                      if flying and f["above_2000"] == flying["above_2000"])
+    lines += ["", (
+        f"A late step costs {late['per_step_last_s'] / early['per_step_last_s']:.2f} times an "
+        f"early one. The neighbour lists are rebuilt {late['builds_per_step']:.2f} times per "
+        f"step late against {early['builds_per_step']:.2f} early: a list lasts until some "
+        f"particle has moved half the skin, which takes one step at "
+        f"{d['half_skin_speed_m_s']:.0f} m/s"
+        + (f"; at {times} ns "
+           f"{flying['above_2000']} particles fly faster than 2000 m/s (the fastest at "
+           f"{max(f['largest_m_s'] for f in fast):.0f} m/s, {flying['above_half_skin']} "
+           "above the half-skin speed): fragments thrown off the jet, flying free at constant "
+           "speed until they leave the box" if flying else "")
+        + f". The list builds (neighbour bins and the packed pair list) take "
+        f"{seconds(late, *builds):.3f} s of a late step on each rank against "
+        f"{seconds(early, *builds):.3f} s early. The pair loops take "
+        f"{seconds(late, *loops):.3f} s against {seconds(early, *loops):.3f} s: the "
+        f"neighbours per atom grow from {early['neighbours_per_atom']:.1f} to "
+        f"{late['neighbours_per_atom']:.1f}, because particles that move outwards pack "
+        "closer in the (r, z) plane (a ring's area there is m / (rho r)) while the support "
+        "stays 2h. The ranks hold the same number of atoms (recursive bisection by atoms) "
+        f"but not the same work late ({wl[0]:.3f} and {wl[1]:.3f} s per step): the step "
+        "waits for the busier one.")]
+    lines += ["", ("The functions whose samples per step grew most (CPU seconds per step of "
+                   "the two ranks together):"), "",
+              "| function | early (s per step) | late (s per step) |", "|---|---|---|"]
+    for r in d["growth"][:8]:
+        lines.append(f"| {r['symbol']} | {r['early'] / d['rate_hz']:.4f} | "
+                     f"{r['late'] / d['rate_hz']:.4f} |")
+    return lines + [""]
+
+
 def write_doc(args, lattice, scaling, l8, rows):
     ul = next(r for r in lattice if r["name"].startswith("smd/ulsph"))
     heat_peer = next(r for r in lattice if r["name"].startswith("sph/heat"))
+    bench = (f"python bench/performance.py --n {args.n} --steps {args.steps} --level "
+             f"{args.level} --repeat {args.repeat}")
     lines = [
-        "# Performance",
-        "",
-        (f"Produced by `python bench/performance.py --n {args.n} --steps {args.steps} "
-         f"--level {args.level} --repeat {args.repeat}` (all rows measured in that one run, "
-         "2-core machine). Throughput is particle-steps per second per core, best of "
-         f"{args.repeat}."),
+        (f"The lattice and impact rows below are one run of `{bench}` on this 2-core machine; "
+         "throughput is particle-steps per second per core, best of "
+         f"{args.repeat} repeats."),
         "",
         f"## Lattice scene ({args.n} x {args.n} particles, support radius 4 spacings)",
         "",
@@ -444,98 +745,20 @@ def write_doc(args, lattice, scaling, l8, rows):
             (f"{l8['atoms']} particles on {l8['nprocs']} ranks: {l8['per_step']:.3f} s per step "
              f"in the first steps (this run), time step {l8['dt']:.3g} s, so the 40 ns run "
              f"takes about {l8['estimated_steps']:.0f} steps: {l8['estimated_wall'] / 60:.0f} "
-             "minutes at the first steps' cost, "
-             f"{growth * l8['estimated_wall'] / 60:.0f} minutes with the growth of the step "
-             f"cost after contact seen at levels 5-7 ({growth:.2f} times a step before it: the "
-             "neighbour lists grow as the particle flattens)."),
+             "minutes at the first steps' cost (the levels 5-7 grow to "
+             f"{growth:.2f} times that cost after contact; level 8 more, the run below)."),
             "",
         ]
         full = DATA / "level8-full-run.json"
-        if full.exists():
-            run = json.loads(full.read_text())
-            per_step = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"])
-            steps40 = 40e-9 / run["time_step_s"]
-            lines += [
-                (f"The full run (`{run['command']}`, commit {run['commit']}, {run['date']}) "
-                 f"stopped after {run['wall_s'] / 60:.1f} minutes, at "
-                 f"{run['time_after_contact_ns']:.1f} ns after contact (step "
-                 f"{run['steps_after_contact']} after contact), on the density check: "
-                 f"'{run['stopped']}'. In the last dump before (20 ns) that atom is "
-                 f"{run['atom_at_20ns']}. Up to there a step cost {per_step:.3f} s on "
-                 f"average; the 40 ns (about {steps40:.0f} steps of {run['time_step_s']:.3g} s) "
-                 f"would take about {per_step * steps40 / 60:.0f} minutes at that cost. The "
-                 "jet is the one of the level-7 run (236 particles beyond the plate rim at 40 ns, "
-                 "docs/results-impact.md) and of the sphere on a rigid wall at 0.1 um "
-                 "(docs/verification-mechanics.md); at level 8 its tip thins until a particle "
-                 "separates."),
-                "",
-            ]
-            if "resumed" in run:
-                lines += [run["resumed"] + ": the density check caught a real instability of "
-                          "the jet tip, not a state that a wider check would let pass. "
-                          + run.get("resumed_qmin", "") + ".", ""]
-            art = run.get("resumed_artstress")
-            if art:
-                lines += [
-                    (f"Resumed from the same restart file with the artificial stress "
-                     f"(`{art['command']}`, commit {art['commit']}): it passes the first stop "
-                     f"and reaches {art['time_after_contact_ns']:.1f} ns, steps "
-                     f"{art['first_step']} to {art['last_step']} in {art['wall_s'] / 60:.1f} "
-                     f"minutes ({art['wall_s'] / (art['last_step'] - art['first_step']):.3f} s "
-                     f"per step; {art['loop']}), where it stops: '{art['stopped']}'. "
-                     f"{art['note']}"),
-                    "",
-                ]
-                if "per_step_vector_s" in art:
-                    lines += [
-                        (f"The cost per step at level 8 from the same restart file, 2 ranks "
-                         f"(`{art['per_step_command']}`, commit {art['per_step_commit']}): "
-                         f"{art['per_step_vector_s']:.3f} s with the artificial stress in the "
-                         f"branch-free loop, {art['per_step_plain_s']:.3f} s without it."),
-                        "",
-                    ]
-            for key in ("resumed_pmin_constant", "resumed_pmin"):
-                cut = run.get(key)
-                if cut:
-                    lines += [
-                        (f"Resumed from the same restart file with the tensile cutoff "
-                         f"(`{cut['command']}`, commit {cut['commit']}; {cut['model']}): steps "
-                         f"{cut['first_step']} to {cut['last_step']}, "
-                         f"{cut['time_after_contact_ns']:.1f} ns after contact: {cut['ended']}. "
-                         f"{cut['note']}"),
-                        "",
-                    ]
-            first, whole = run.get("full_pmin_unsplit"), run.get("full_pmin")
-            if first:
-                lines += [
-                    (f"Run from the start with the tensile cutoff (`{first['command']}`, commit "
-                     f"{first['commit']}): stopped after {first['wall_s'] / 60:.1f} minutes at "
-                     f"step {first['stopped_step']}, {first['time_after_contact_ns']:.2f} ns "
-                     f"after contact: '{first['stopped']}'. {first['note']}"),
-                    "",
-                ]
-            if whole:
-                lines += [
-                    (f"Run from the start with the step into cavitation split "
-                     f"(`{whole['command']}`, commit {whole['commit']}; wall time by "
-                     f"/usr/bin/time): {whole['ended']}. {whole['note']}"),
-                    "",
-                ]
-            now = run.get("full_defaults")
-            if now:
-                lines += [
-                    (f"Run from the start at the deck's defaults (`{now['command']}`, commit "
-                     f"{now['commit']}): {now['ended']}. {now['note']}"),
-                    "",
-                ]
-            for again in run.get("full_pmin_resumed", []):
-                lines += [
-                    (f"Resumed from that run's restart file at step {again['first_step']} with "
-                     f"{again['change']} (`{again['command']}`, commit {again['commit']}): "
-                     f"{again['ended']}"),
-                    "",
-                ]
-        if measured8:
+        run = json.loads(full.read_text()) if full.exists() else {}
+        lines += defaults_run_lines(run.get("full_defaults"))
+        lines += step_growth_lines()
+        if run:
+            write_history(run)
+            lines += [("The runs before these defaults, each stopped or changed by a setting "
+                       "the defaults have since taken over: [level8-runs.md](level8-runs.md)."),
+                      ""]
+        if measured8 and not run.get("full_defaults"):
             lines += [
                 ("The full run (`python examples/cold-spray-al-ti/run.py --level 8 --np 2`, "
                  f"{'an earlier build' if measured8['saved'] else 'the build measured here'}): "
@@ -551,132 +774,7 @@ def write_doc(args, lattice, scaling, l8, rows):
              "24 GB here."),
             "",
         ]
-    full = next(r for r in lattice if r["name"].startswith("axisph full"))
-    mech = next(r for r in lattice if r["name"].startswith("axisph mechanics"))
-    heat = next(r for r in lattice if r["name"].startswith("axisph heat"))
-    coarse = [r for r in rows if r["level"] <= 7]
-    ladder_wall = sum(r["wall"] for r in coarse)
-    full8 = DATA / "level8-full-run.json"
-    cut = json.loads(full8.read_text()).get("resumed_pmin", {}) if full8.exists() else {}
-    whole = json.loads(full8.read_text()).get("full_pmin", {}) if full8.exists() else {}
-    whole_resumed = json.loads(full8.read_text()).get("full_pmin_resumed", []) \
-        if full8.exists() else []
-    if measured8:
-        l8_wall, l8_how = measured8["wall"], "measured, full run"
-    elif whole.get("time_after_contact_ns", 0.0) >= 40.0:
-        l8_wall = whole["wall_s"]
-        l8_how = ("measured: one run from the start, with the tensile cutoff pmin -2 GPa, which "
-                  "the paper's model does not have (without it level 8 stops at 23.2 ns)")
-    elif whole:
-        per_step = whole["wall_s"] / (whole["steps_to_contact"] + whole["stopped_step"])
-        rest = (40.0 - whole["time_after_contact_ns"]) * 1e-9 / whole["time_step_s"]
-        l8_wall = whole["wall_s"] + rest * per_step
-        l8_how = (f"from the start with the tensile cutoff pmin -2 GPa (not in the paper's "
-                  f"model): stopped at {whole['time_after_contact_ns']:.1f} ns after "
-                  f"{whole['wall_s'] / 60:.0f} min; the remaining {rest:.0f} steps of "
-                  f"{whole['time_step_s']:.3g} s at its mean cost per step "
-                  f"({per_step:.3f} s) make the estimate")
-        reached = [r for r in whole_resumed if r["time_after_contact_ns"] >= 40.0]
-        if reached:
-            r = reached[0]
-            done = whole["wall_s"] * (whole["steps_to_contact"] + r["first_step"]) / (
-                whole["steps_to_contact"] + whole["stopped_step"]) + r["wall_s"]
-            l8_how += (f"; resumed from its step {r['first_step']} with {r['change']}, it "
-                       f"reaches 40 ns: {done / 60:.0f} min measured")
-    elif cut.get("time_after_contact_ns", 0.0) >= 40.0:
-        run = json.loads(full8.read_text())
-        first = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
-            run["steps_to_contact"] + cut["first_step"])
-        l8_wall = first + cut["wall_s"]
-        l8_how = (f"reached only with the tensile cutoff from 12.8 ns: {first / 60:.0f} min for "
-                  f"the steps to 12.8 ns at the first run's cost per step, plus "
-                  f"{cut['wall_s'] / 60:.0f} min measured for the rest")
-    elif full8.exists() and "per_step_vector_s" in json.loads(full8.read_text()).get(
-            "resumed_artstress", {}):
-        run = json.loads(full8.read_text())
-        art = run["resumed_artstress"]
-        steps = run["steps_to_contact"] + 40e-9 / run["time_step_s"]
-        l8_wall = art["per_step_plain_s"] * steps
-        l8_how = (f"not reached: the run stops at {run['time_after_contact_ns']:.1f} ns, at "
-                  f"{art['time_after_contact_ns']:.1f} ns with artstress 0.3; estimate: "
-                  f"{steps:.0f} steps at {art['per_step_plain_s']:.3f} s, the cost per step "
-                  f"measured at 12.8 ns ({art['per_step_vector_s'] * steps / 60:.0f} min with "
-                  "the artificial stress)")
-    elif full8.exists():
-        run = json.loads(full8.read_text())
-        l8_wall = run["wall_s"] / (run["steps_to_contact"] + run["steps_after_contact"]) * (
-            40e-9 / run["time_step_s"])
-        l8_how = (f"the full run stopped at {run['time_after_contact_ns']:.0f} ns after "
-                  f"{run['wall_s'] / 60:.0f} min; extrapolated at its cost per step")
-    else:
-        l8_wall = growth * l8["estimated_wall"] if l8 else float("nan")
-        l8_how = "estimate"
-
-    def verdict(ok):
-        return "met" if ok else "missed"
-
-    limits_path = scaling_limits_path(5)
-    limits = json.loads(limits_path.read_text()) if limits_path.exists() else None
-    level6_path = scaling_limits_path(6)
-    level6 = json.loads(level6_path.read_text()) if level6_path.exists() else None
-    if level6:
-        efficiency_goal = (
-            "2 ranks >= 90 % parallel efficiency (impact, level 6)",
-            f"{level6['efficiency']:.2f} at level 6 (bench/scaling_limits.py, best of "
-            f"{len(level6['runs']['alone'])}; the median runs {median_efficiency(level6):.2f}); "
-            f"level 5: {s['efficiency']:.2f} in this run"
-            + (f", {limits['efficiency']:.2f} in bench/scaling_limits.py" if limits else "")
-            + (f"; level 6 with `-var weight time`: {level6['efficiency_time']:.2f}"
-               if "efficiency_time" in level6 else ""),
-            verdict(level6["efficiency"] >= 0.9)
-            + (", by the best runs, not by the median" if level6["efficiency"] >= 0.9
-               and median_efficiency(level6) < 0.9 else ""))
-    else:
-        efficiency_goal = (
-            "2 ranks >= 90 % parallel efficiency (impact)", f"{s['efficiency']:.2f}"
-            + (f" ({limits['efficiency']:.2f} in the run of bench/scaling_limits.py)"
-               if limits else ""),
-            verdict(s["efficiency"] >= 0.9))
-
-    goals = [
-        ("full physics >= 2.0 M particle-steps/s/core (impact, 1 rank)",
-         f"{s[1]['rate'] / 1e6:.2f}", verdict(s[1]["rate"] >= 2e6)),
-        ("full physics >= 3 x smd/ulsph (lattice, 1 rank)",
-         f"{full[1]['rate'] / ul[1]['rate']:.2f} x", verdict(full[1]["rate"] >= 3 * ul[1]["rate"])),
-        ("heat only >= 3 x sph/heatconduction (1 rank)",
-         f"{heat[1]['rate'] / heat_peer[1]['rate']:.2f} x",
-         verdict(heat[1]["rate"] >= 3 * heat_peer[1]["rate"])),
-        ("mechanics only >= 1.2 x the full rate",
-         f"{mech[1]['rate'] / full[1]['rate']:.2f} x the full rate",
-         verdict(mech[1]["rate"] >= 1.2 * full[1]["rate"])),
-        efficiency_goal,
-        ("memory <= 1.5 kB per particle (level 8)",
-         f"{l8['bytes_per_particle']:.0f} bytes per particle, largest process "
-         f"{l8['peak_rss_mb']:.0f} MB resident of 24 GB" if l8 else "not measured",
-         verdict(bool(l8) and l8["bytes_per_particle"] <= 1536)),
-        ("level 8 to 40 ns in < 30 min, this build",
-         (f"{l8['estimated_wall'] / 60:.0f} min estimated: {l8['per_step']:.3f} s per step "
-          f"on {l8['nprocs']} ranks just after contact, {l8['estimated_steps']:.0f} steps of "
-          f"{l8['dt']:.3g} s; no full run of this build") if l8 else "not measured",
-         verdict(bool(l8) and l8["estimated_wall"] < 1800)),
-        ("level 8 to 40 ns in < 30 min, the last full runs (an earlier build)",
-         f"{l8_wall / 60:.0f} min ({l8_how})", verdict(l8_wall < 1800)),
-        ("the whole ladder with conduction in < 60 min",
-         (f"levels 1-{coarse[-1]['level']}: {ladder_wall / 60:.0f} min, plus level 8: "
-          f"{(ladder_wall + l8_wall) / 60:.0f} min"),
-         verdict(ladder_wall + l8_wall < 3600)),
-    ]
-    lines += ["## Performance goals", "", "| goal | measured | |", "|---|---|---|"]
-    lines += [f"| {g} | {m} | {v} |" for g, m, v in goals]
-    lines += [
-        "",
-        (f"Level 8 reaches 40 ns from the start at the deck's defaults (the full run above, "
-         f"{measured8['wall'] / 60:.0f} min; {'an earlier build' if measured8['saved'] else 'this build'}"
-         f"): the 30-minute goal is missed by the cost per step alone." if measured8 else
-         "The level-8 goals are missed twice: no setting tried takes level 8 to 40 ns from the "
-         "start (the runs above), and at the measured cost per step the 40 ns would take the "
-         "time in the table."),
-    ]
+    goal_lines = performance_goals(bench, lattice, s, l8, rows)
     lines += [
         "",
         ("Contact costs a single body nothing by construction: the strain rates of pairs of "
@@ -797,7 +895,7 @@ def write_doc(args, lattice, scaling, l8, rows):
         "![cost growth](figures/perf_cost_growth.png)",
         "",
     ]
-    DOC.write_text("\n".join(lines))
+    DOC.write_text("\n".join(["# Performance", ""] + goal_lines + [""] + lines))
 
 
 # what each saved comparison of two builds (docs/data/compare-builds*.json) measured
