@@ -9,7 +9,7 @@ One command measures, back to back in one session:
   and sph/heatconduction; on 1 and 2 MPI ranks;
 * the cold-spray impact (in.impact, full physics with contact) at one level
   for a short time on 1 and 2 ranks (strong scaling);
-* the paper's finest level 8 for a few steps after contact: time per step,
+* the paper's finest level 8 for a few steps after contact (best of the repeats): time per step,
   the resulting estimate of the 40 ns run, LAMMPS's memory per rank and the
   peak resident memory;
 * cost growth over the ladder from the runs of bench/impact_ladder.py.
@@ -203,9 +203,14 @@ def impact_scaling(level: int, work: Path):
     return out
 
 
-def level8(work: Path, nprocs: int = 2):
-    """A few steps of level 8 after contact: time per step, memory (each rank under
-    /usr/bin/time -v for its peak resident memory)."""
+def level8(work: Path, nprocs: int = 2, repeat: int = 1):
+    """A few steps of level 8 after contact: time per step (the best of ``repeat`` runs),
+    memory (each rank under /usr/bin/time -v for its peak resident memory)."""
+    runs = [_level8_once(work, nprocs) for _ in range(repeat)]
+    return min(runs, key=lambda r: r["per_step"])
+
+
+def _level8_once(work: Path, nprocs: int):
     res = run_lammps(IMPACT, {"level": 8, "tend": 0.05e-9, "tdump": 1e-9, "restart": 0,
                               "dump": "impact.dump"}, nprocs=nprocs, cwd=work,
                      wrapper=["/usr/bin/time", "-v"])
@@ -955,7 +960,7 @@ def main() -> None:
         work = Path(tmp)
         lattice = lattice_table(args.n, args.steps, args.repeat, work)
         scaling = impact_scaling(args.level, work)
-        l8 = None if args.no_level8 else level8(work)
+        l8 = None if args.no_level8 else level8(work, repeat=args.repeat)
     rows = ladder()
     # the measurements first: a page that fails to render can be rewritten with --from-json
     DATA.mkdir(parents=True, exist_ok=True)
