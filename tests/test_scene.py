@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import axisph.scene
 import numpy as np
 import pytest
 from axisph import materials
@@ -167,3 +168,29 @@ def test_materials_library_is_consistent() -> None:
         assert m.melting_temperature > 300.0
         c = np.sqrt((m.bulk_modulus + 4.0 * m.shear_modulus / 3.0) / m.rho0)
         assert 2000.0 < c < 8000.0, name
+
+
+def test_a_large_scene_splits_the_ranks_before_it_makes_its_atoms(tmp_path: Path,
+                                                                  monkeypatch) -> None:
+    """Above scene.COARSE_SPLIT_ATOMS particles the deck balances the ranks on a coarse copy
+    of the bodies before it creates them (each rank then allocates for its share only);
+    the atoms it makes and their start are those of the plain deck."""
+    short = Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=0.5e-6, time=0.2e-9)
+    plain = short.run(tmp_path / "plain", nprocs=2)
+    assert "balance     1.0 rcb\ndelete_atoms" not in short.deck()
+    monkeypatch.setattr(axisph.scene, "COARSE_SPLIT_ATOMS", 0)
+    deck = short.deck()
+    assert deck.index("delete_atoms group all") < deck.index("create_atoms 1 region particle\n"
+                                                              "create_atoms 2 region plate\n"
+                                                              "group")
+    split = short.run(tmp_path / "split", nprocs=2)
+    for result in (plain, split):
+        assert result.returncode == 0 and result.summary["stop_reason"] == "", \
+            result.output[-2000:]
+    assert split.summary["particles"] == plain.summary["particles"]
+    a, b = plain.frames[0], split.frames[0]
+    ia, ib = np.lexsort((a["y"], a["x"])), np.lexsort((b["y"], b["x"]))
+    for column in ("x", "y", "vy", "d_temp", "d_rho"):
+        assert np.array_equal(a[column][ia], b[column][ib]), column
+    assert split.summary["kinetic_energy_at_contact"] == pytest.approx(
+        plain.summary["kinetic_energy_at_contact"], rel=1e-12)

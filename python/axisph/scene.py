@@ -224,7 +224,7 @@ lattice     sq ${{dx}} origin 0.5 0.5 0.0
 region      box block 0 {xcells} {ylo} {ycells} -0.5 0.5
 create_box  2 box
 {particle_region}
-create_atoms 1 region particle
+{target_region}{coarse_split}create_atoms 1 region particle
 {target_atoms}
 group       particle type 1
 group       target type 2
@@ -275,6 +275,22 @@ run         100000000
 print       "axisph scene: done at $(time)"
 """
 
+# above this many particles the deck splits the box among the ranks by recursive bisection
+# of a copy of the bodies at 8 times the spacing before it creates the atoms, so that each
+# rank creates (and allocates room for) its share only; balance needs per-type masses (fix
+# axisph gives the atoms their own) and a neighbour and ghost cutoff before the pair style
+COARSE_SPLIT_ATOMS = 50000
+COARSE_SPLIT = """mass        * 1.0
+neighbor    $(0.4*v_dx) bin
+comm_modify cutoff $(4*v_dx)
+lattice     sq $(8*v_dx) origin 0.5 0.5 0.0
+create_atoms 1 region particle
+{target_atoms}balance     1.0 rcb
+delete_atoms group all
+comm_modify cutoff 0.0
+lattice     sq ${{dx}} origin 0.5 0.5 0.0
+"""
+
 
 def _deck(scene: Scene) -> str:
     p, dx = scene.particle, scene.dx
@@ -294,8 +310,8 @@ def _deck(scene: Scene) -> str:
         pr, pt = scene.plate_size()
         tmat = materials.load(plate.material)
         rows = round(pt / dx)
-        target_atoms = (f"region      plate block 0 {round(pr / dx)} -{rows} 0 -0.5 0.5\n"
-                        "create_atoms 2 region plate")
+        target_region = f"region      plate block 0 {round(pr / dx)} -{rows} 0 -0.5 0.5\n"
+        target_atoms = "create_atoms 2 region plate"
         target_temperature = f"set         group target d_temp {plate.temperature!r}"
         width = max(pr, 2.5 * p.diameter)
         ylo, wall_at = f"-{rows}", "EDGE"
@@ -303,12 +319,19 @@ def _deck(scene: Scene) -> str:
         target_coeff = materials.pair_coeff_keywords(tmat, conduction=conduction) + cutoff
     else:
         # the wall at z = 0 under an empty target type (the same material as the particle)
-        target_atoms, target_temperature = "", ""
+        target_region, target_atoms, target_temperature = "", "", ""
         width = 2.5 * p.diameter if p.shape == "sphere" else 3.0 * p.diameter
         ylo, wall_at = "-4", "0.0"
         target_name = "(no target atoms: the particle hits the rigid wall at z = 0)"
         target_coeff = materials.pair_coeff_keywords(pmat, conduction=conduction) + cutoff
     top = gap + p.height + 0.25 * p.height + 8 * dx
+    # the particles of the bodies, roughly: large scenes split the box among the ranks on
+    # a coarse copy first
+    area = (math.pi / 8.0 * p.diameter ** 2 if p.shape == "sphere" else radius * p.height)
+    if plate:
+        area += pr * pt
+    coarse_split = COARSE_SPLIT.format(target_atoms=target_atoms + "\n" if target_atoms else "") \
+        if area / dx ** 2 > COARSE_SPLIT_ATOMS else ""
     tdump = scene.dump_every or scene.time / 4.0
     steps_per_line = 20 if (width / dx) * (top / dx) < 2e5 else 50
     target = "a plate of " + plate.material if plate else "a rigid wall"
@@ -317,7 +340,8 @@ def _deck(scene: Scene) -> str:
               f"{target}, dx = {dx:g} m",
         dx=dx, v=p.velocity, gap=gap, tend=scene.time, tdump=tdump,
         xcells=math.ceil(width / dx) + 4, ylo=ylo, ycells=math.ceil(top / dx),
-        particle_region=region, target_atoms=target_atoms, fix_keywords=scene.fix_keywords,
+        particle_region=region, target_region=target_region, coarse_split=coarse_split,
+        target_atoms=target_atoms, fix_keywords=scene.fix_keywords,
         pair_style=scene.pair_style, particle_name=pmat.description,
         particle_coeff=materials.pair_coeff_keywords(pmat, conduction=conduction) + cutoff,
         target_name=target_name, target_coeff=target_coeff, t_particle=p.temperature,
