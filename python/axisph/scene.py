@@ -280,7 +280,9 @@ print       "axisph scene: done at $(time)"
 # rank creates (and allocates room for) its share only; balance needs per-type masses (fix
 # axisph gives the atoms their own) and a neighbour and ghost cutoff before the pair style
 COARSE_SPLIT_ATOMS = 50000
-COARSE_SPLIT = """mass        * 1.0
+COARSE_SPLIT = """# the ranks split the box on a copy of the bodies at 8 spacings first: each then creates
+# (and allocates room for) its share of the atoms only
+mass        * 1.0
 neighbor    $(0.4*v_dx) bin
 comm_modify cutoff $(4*v_dx)
 lattice     sq $(8*v_dx) origin 0.5 0.5 0.0
