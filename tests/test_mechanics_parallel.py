@@ -39,7 +39,7 @@ def worst(a, b):
 
 @pytest.mark.parametrize("nprocs,newton,artstress",
                          [(2, "on", 0.0), (2, "off", 0.0), (1, "off", 0.0), (2, "on", 0.3),
-                          (4, "on", 0.0)])
+                          (4, "on", 0.0), (8, "on", 0.0)])
 def test_impact_independent_of_ranks_and_newton(tmp_path: Path, nprocs: int, newton: str,
                                                 artstress: float) -> None:
     common = {"dx": 0.5e-6, "tend": 6e-9, "tdump": 2e-9, "artstress": artstress}
