@@ -3,11 +3,13 @@ start in any deck order, the energy watchdog."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 from axisph.dump import read_dump
+from axisph.runner import run_lammps
 from axisph.thermo import thermo_tables
 from conftest import EXAMPLES, run_deck, run_text
 
@@ -450,3 +452,19 @@ def test_only_a_lone_fast_fragment_leaves_with_outside_remove(tmp_path: Path,
     assert result.returncode == 0, result.output[-2000:]
     atoms = thermo_tables(result.output)[-1]["Atoms"]
     assert atoms[0] - 1 == atoms[-1]
+
+
+def test_bodies_passing_through_each_other_on_the_axis_are_named(tmp_path: Path) -> None:
+    """Al on Ti at 1000 m/s with the default contact (docs/stability.md): Al rings converge
+    on the axis and push into the Ti there; the stop says so, with the area m / (rho r) of
+    the converged rings (about r0 / r spacings squared)."""
+    result = run_lammps(EXAMPLES / "stability-map" / "in.map", {"v": 1000, "tdump": 1e-9},
+                        cwd=tmp_path, timeout=300)
+    assert result.returncode != 0
+    message = re.search(r"is inside another body at step \d+ .*?; it lies ([\d.]+) spacings "
+                        r"from the axis, where rings have converged: a particle within its "
+                        r"support has the area m / \(rho r\) of ([\d.]+) spacings squared",
+                        result.error)
+    assert message, result.error[-1500:]
+    assert float(message.group(1)) < 4.0 and float(message.group(2)) > 2.0
+

@@ -43,6 +43,9 @@ static constexpr double DEFAULT_TEMP = 293.15;
 static constexpr double DEFAULT_RHO_LO = 0.5;
 static constexpr double DEFAULT_RHO_HI = 2.0;
 static constexpr double DEFAULT_EMBED_MAX = 0.85;
+// a particle of this many spacings squared of area m / (rho r) next to the axis marks rings
+// that converged on it
+static constexpr double CONVERGED_AREA = 2.0;
 static constexpr double DEFAULT_ENERGY_TOL = 0.05;
 // the energy watchdog sums the energies every ENERGY_EVERY steps
 static constexpr int ENERGY_EVERY = 10;
@@ -1118,15 +1121,58 @@ void FixAxisph::check_contact()
   embedded = out.value;
   if (embedded <= embed_max) return;
   MPI_Bcast(&worst, 1, MPI_LMP_TAGINT, out.rank, world);
+  const std::string cause = axis_convergence(worst);
   error->all(FLERR,
              "Fix axisph: atom {} is inside another body at step {} (t = {:.6g}): the other "
              "bodies give it {:.3g} of its kernel sum or of a full one, whichever is larger "
-             "(embed limit {}; about 0.5 at an interface, 0.89 inside another body); the "
-             "bodies pass through each "
-             "other: the contact is too soft for this impact (raise the stiffness of pair_coeff "
-             "I J contact), the step too long (lower kappa1, now {}), or, next to the axis, "
-             "particles converge on it",
-             worst, update->ntimestep, current_time(), embedded, embed_max, kappa1);
+             "(embed limit {}; about 0.5 at an interface, 0.89 inside another body); {}",
+             worst, update->ntimestep, current_time(), embedded, embed_max,
+             cause.empty() ? fmt::format("the bodies pass through each other: the contact is "
+                                         "too soft for this impact (raise the stiffness of "
+                                         "pair_coeff I J contact) or the step too long (lower "
+                                         "kappa1, now {})", kappa1)
+                           : cause);
+}
+
+/* ----------------------------------------------------------------------
+   why an atom got inside another body, if it lies next to the axis of an
+   axisymmetric scene where rings converged: a ring that moves from r0 to r
+   keeps its mass m ~ rho0 r0 D^2, so its area m / (rho r) in the (r, z)
+   plane grows to about r0 / r spacings squared, more than the kernel
+   support there can hold; empty if that is not the case
+------------------------------------------------------------------------- */
+
+std::string FixAxisph::axis_convergence(tagint worst)
+{
+  if (!axisym) return {};
+  double **x = atom->x;
+  const double *rho = density();
+  const int nlocal = atom->nlocal;
+  double where[2] = {0.0, 0.0}, found[2];
+  for (int i = 0; i < nlocal; i++)
+    if (atom->tag[i] == worst) {
+      where[0] = x[i][0];
+      where[1] = x[i][1];
+    }
+  MPI_Allreduce(where, found, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double support = 2.0 * h;
+  if (found[0] >= support) return {};
+  // the largest area, in spacings squared, of a particle within the support of the atom
+  double area = 0.0;
+  for (int k = 0; k < nlocal; k++) {
+    if (!(atom->mask[k] & groupbit)) continue;
+    const double dr = x[k][0] - found[0], dz = x[k][1] - found[1];
+    if (dr * dr + dz * dz >= support * support || x[k][0] <= 0.0) continue;
+    area = std::max(area, atom->rmass[k] / (rho[k] * x[k][0] * dx * dx));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &area, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (area < CONVERGED_AREA) return {};
+  return fmt::format("it lies {:.3g} spacings from the axis, where rings have converged: a "
+                     "particle within its support has the area m / (rho r) of {:.3g} "
+                     "spacings squared (1 in a lattice), more than the (r, z) plane there "
+                     "can hold; the bodies pass through each other on the axis (a stiffer "
+                     "penalty contact, pair_coeff I J contact stiffness 2, keeps them apart "
+                     "longer)", found[0] / dx, area);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -175,6 +175,7 @@ class FixAxisph : public Fix {
   bool outside_box(const double *x) const;
   double internal_energy(int i) const;
   void check_contact();
+  std::string axis_convergence(tagint);
   double current_time() const;
   void update_timestep();
   void check_conduction_step();
