@@ -14,15 +14,16 @@ from axisph.cli import main
 from axisph.dump import read_dump
 from axisph.scene import Particle, Plate, Scene, Wall
 
-# a 10 um Cu particle at 600 m/s on an Al plate, 10 particles across: about 1000 atoms
-CU_ON_AL = Scene(Particle("Cu", diameter=10e-6, velocity=600.0), Plate("6061"), dx=1e-6,
-                 time=4e-9)
+# a 10 um Cu particle at 600 m/s on a 5 um Al plate, 10 particles across: about 1000 atoms
+CU_ON_AL = Scene(Particle("Cu", diameter=10e-6, velocity=600.0), Plate("6061", thickness=5e-6),
+                 dx=1e-6, time=4e-9)
 
 
 def test_deck_only_writes_a_wall_based_plate(tmp_path: Path, capsys) -> None:
     out = tmp_path / "cu"
     code = main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
-                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9", "--out", str(out),
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9",
+                 "--plate-thickness", "5e-6", "--out", str(out),
                  "--deck-only"])
     assert code == 0
     deck = (out / "in.scene").read_text()
@@ -42,7 +43,8 @@ def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None
     assert " pmin " not in plain and "outside stop" in plain and "lost ignore" not in plain
     out = tmp_path / "plain"
     assert main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
-                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9", "--tension", "none",
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9",
+                 "--plate-thickness", "5e-6", "--tension", "none",
                  "--outside", "stop", "--out", str(out), "--deck-only"]) == 0
     assert (out / "in.scene").read_text() == plain
     with pytest.raises(ValueError, match="tension"):
@@ -54,7 +56,8 @@ def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None
                   contact_stiffness=2.0).deck()
     assert "pair_coeff  1 2 contact stiffness 2.0\n" in stiff
     assert main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
-                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9", "--contact-stiffness",
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9",
+                 "--plate-thickness", "5e-6", "--contact-stiffness",
                  "2", "--out", str(tmp_path / "stiff"), "--deck-only"]) == 0
     assert (tmp_path / "stiff" / "in.scene").read_text() == stiff
     with pytest.raises(ValueError, match="stiffness"):
@@ -106,11 +109,25 @@ def test_scene_run_conserves_and_sums_up(tmp_path: Path) -> None:
     assert keys["particle_T_max_K"] == pytest.approx(float(last["d_temp"][part].max()))
 
 
+def test_the_default_plate_is_thicker_under_a_denser_particle() -> None:
+    # the paper's plate (half a diameter) under Al on Ti, two diameters under W on Ti and
+    # Cu on the paper's Al; an explicit thickness wins
+    def thickness(particle: str, plate: Plate) -> float:
+        return Scene(Particle(particle, diameter=10e-6, velocity=600.0), plate, dx=0.5e-6,
+                     time=1e-9).plate_size()[1]
+
+    assert thickness("Al", Plate("Ti")) == pytest.approx(5e-6)
+    assert thickness("W", Plate("Ti")) == pytest.approx(20e-6)
+    assert thickness("Cu", Plate("Al")) == pytest.approx(20e-6)
+    assert thickness("W", Plate("Ti", thickness=5e-6)) == pytest.approx(5e-6)
+
+
 def test_a_particle_through_its_plate_is_flagged(tmp_path: Path) -> None:
     # a W particle at 700 m/s goes through a Ti plate half its diameter thick (it reaches
     # the rigid base within 15 ns); on a plate twice its diameter it stays far above it
     particle = Particle("W", diameter=10e-6, velocity=700.0)
-    thin = Scene(particle, Plate("Ti"), dx=1e-6, time=20e-9).run(tmp_path / "thin")
+    thin = Scene(particle, Plate("Ti", thickness=5e-6), dx=1e-6, time=20e-9).run(
+        tmp_path / "thin")
     assert thin.returncode == 0, thin.output[-2000:]
     assert len(thin.summary["warnings"]) == 1
     assert "gone through the plate" in thin.summary["warnings"][0]

@@ -47,7 +47,9 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--particle-temperature", type=float, default=293.15, help="(K)")
     p.add_argument("--substrate-temperature", type=float, default=293.15, help="(K)")
     p.add_argument("--plate-radius", type=float, help="(m; default 1.25 diameters)")
-    p.add_argument("--plate-thickness", type=float, help="(m; default 0.5 diameters)")
+    p.add_argument("--plate-thickness", type=float,
+                   help="(m; default 0.5 diameters, the paper's plate; 2 diameters under a "
+                        "particle denser than the plate)")
     p.add_argument("--no-conduction", action="store_true", help="switch heat conduction off")
     p.add_argument("--tension", choices=["cutoff", "none"], default="cutoff",
                    help="cutoff (default): both materials cavitate below --pmin, a numerical "

@@ -35,6 +35,9 @@ ALIASES = {"Al": "Al-paper", "Ti": "Ti-paper", "Cu": "OFHC-Cu", "steel": "AISI43
            "4340": "AISI4340", "6061": "Al6061-T6", "42CrMo4": "42CrMo4", "W": "W", "Ni": "Ni",
            "CP-Ti": "CP-Ti"}
 PARTICLE, TARGET = 1, 2
+# default plate thickness in particle diameters: the paper's, and that under a particle
+# denser than the plate
+PAPER_PLATE, DENSE_PLATE = 0.5, 2.0
 # the kernel support 2 h in spacings (h = 2 dx, pair_style axisph's default hfac): the gap
 # between the bodies at the start, and the reach of a particle
 SUPPORT = 4.0
@@ -82,8 +85,11 @@ class Particle:
 
 @dataclass
 class Plate:
-    """The target plate, on a rigid frictionless base (fix axisph/wall); radius and
-    thickness default to 1.25 and 0.5 particle diameters (the paper's plate)."""
+    """The target plate, on a rigid frictionless base (fix axisph/wall); the radius
+    defaults to 1.25 particle diameters, the thickness to 0.5 diameters (the paper's
+    plate) for a particle no denser than the plate and to 2 diameters for a denser one,
+    which goes deeper (a 10 um W particle at 700 m/s 7.7 um into Ti, through the paper's
+    plate to its base)."""
 
     material: str
     radius: float | None = None
@@ -157,7 +163,9 @@ class Scene:
         """Radius and thickness of the plate, rounded to whole spacings."""
         d = self.particle.diameter
         radius = self.plate.radius or 1.25 * d
-        thickness = self.plate.thickness or 0.5 * d
+        denser = (materials.load(self.particle.material).rho0
+                  > materials.load(self.plate.material).rho0)
+        thickness = self.plate.thickness or (DENSE_PLATE if denser else PAPER_PLATE) * d
         return (math.ceil(radius / self.dx - 1e-9) * self.dx,
                 math.ceil(thickness / self.dx - 1e-9) * self.dx)
 
