@@ -73,6 +73,36 @@ def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:
     assert not (tmp_path / "x").exists()
 
 
+@pytest.mark.parametrize(("flags", "message"), [
+    (["--dx", "0"], "dx must be > 0, got 0.0"),
+    (["--dx", "5e-6"], "gives 2 particles across the 1e-05 m particle; at least 4"),
+    (["--cells", "0"], "--cells must be at least 1, got 0"),
+    (["--cells", "2"], "gives 2 particles across"),
+    (["--dx", "1e-6", "--time", "0"], "time after contact must be > 0, got 0.0"),
+    (["--dx", "1e-6", "--time=-1e-9"], "time after contact must be > 0"),
+    (["--dx", "1e-6", "--dump-every", "0"], "dump interval must be > 0, got 0.0"),
+    (["--dx", "1e-6", "--plate-thickness", "0"], "plate thickness must be > 0, got 0.0"),
+    (["--dx", "1e-6", "--plate-radius=-1e-6"], "plate radius must be > 0"),
+    (["--dx", "1e-6", "--particle-temperature", "5000"],
+     "particle temperature 5000 K is at or above the melting point of OFHC-Cu, 1356 K"),
+    (["--dx", "1e-6", "--substrate-temperature", "inf"], "plate temperature must be > 0"),
+    (["--dx", "1e-6", "--velocity", "nan"], "diameter, velocity and temperature must be > 0"),
+    (["--dx", "1e-6", "--np", "0"], "--np must be at least 1, got 0"),
+])
+def test_bad_scene_input_is_named(tmp_path: Path, capsys, flags: list[str],
+                                  message: str) -> None:
+    # each bad value stops the command before it writes anything, with a message that
+    # names it (no traceback)
+    args = ["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
+            "--velocity", "600", "--time", "4e-9", "--out", str(tmp_path / "x")]
+    # a later flag of argparse overrides an earlier one
+    code = main(args + flags)
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert message in err
+    assert not (tmp_path / "x").exists()
+
+
 def test_scene_run_conserves_and_sums_up(tmp_path: Path) -> None:
     result = CU_ON_AL.run(tmp_path / "cu", nprocs=1)
     assert result.returncode == 0, result.output[-2000:]

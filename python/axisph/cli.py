@@ -80,7 +80,9 @@ def scene_of(args: argparse.Namespace) -> Scene:
     else:
         target = Plate(args.substrate, radius=args.plate_radius, thickness=args.plate_thickness,
                        temperature=args.substrate_temperature)
-    dx = args.dx if args.dx else args.diameter / args.cells
+    if args.cells is not None and args.cells < 1:
+        raise ValueError(f"--cells must be at least 1, got {args.cells}")
+    dx = args.dx if args.dx is not None else args.diameter / args.cells
     return Scene(particle, target, dx, args.time, conduction=not args.no_conduction,
                  dump_every=args.dump_every, pair_style=args.pair_style,
                  fix_keywords=args.fix, tension=args.tension, pmin=args.pmin,
@@ -89,6 +91,8 @@ def scene_of(args: argparse.Namespace) -> Scene:
 
 def _impact(args: argparse.Namespace) -> int:
     try:
+        if args.np < 1:
+            raise ValueError(f"--np must be at least 1, got {args.np}")
         scene = scene_of(args)
     except (KeyError, ValueError) as err:
         print(f"axisph impact: {err}", file=sys.stderr)

@@ -41,6 +41,8 @@ PAPER_PLATE, DENSE_PLATE = 0.5, 2.0
 # the kernel support 2 h in spacings (h = 2 dx, pair_style axisph's default hfac): the gap
 # between the bodies at the start, and the reach of a particle
 SUPPORT = 4.0
+# the fewest particles across the particle's diameter: one kernel support
+MIN_CELLS = int(SUPPORT)
 # dump columns under the names the scene's dumps give them (dump_modify colname)
 FIX_COLUMNS = {3: "pressure", 4: "sig_zz", 5: "sig_rr", 6: "sig_tt", 7: "sig_zr",
                8: "von_mises", 9: "energy", 10: "yield"}
@@ -75,8 +77,10 @@ class Particle:
             raise ValueError(f"shape must be sphere or rod, got {self.shape!r}")
         if self.shape == "rod" and not (self.length and self.length > 0.0):
             raise ValueError("a rod needs a length > 0")
-        if not (self.diameter > 0.0 and self.velocity > 0.0 and self.temperature > 0.0):
+        if not all(x > 0.0 and math.isfinite(x)
+                   for x in (self.diameter, self.velocity, self.temperature)):
             raise ValueError("diameter, velocity and temperature must be > 0")
+        _below_melting(self.material, self.temperature, "particle")
 
     @property
     def height(self) -> float:
@@ -98,6 +102,21 @@ class Plate:
 
     def __post_init__(self) -> None:
         self.material = material_name(self.material)
+        for name in ("radius", "thickness"):
+            value = getattr(self, name)
+            if value is not None and not (value > 0.0 and math.isfinite(value)):
+                raise ValueError(f"the plate {name} must be > 0, got {value!r}")
+        if not (self.temperature > 0.0 and math.isfinite(self.temperature)):
+            raise ValueError(f"the plate temperature must be > 0, got {self.temperature!r}")
+        _below_melting(self.material, self.temperature, "plate")
+
+
+def _below_melting(material: str, temperature: float, body: str) -> None:
+    """A body must start solid: the strength and equation of state are those of a solid."""
+    melting = materials.load(material).melting_temperature
+    if temperature >= melting:
+        raise ValueError(f"the {body} temperature {temperature:g} K is at or above the melting "
+                         f"point of {material}, {melting:g} K")
 
 
 @dataclass
@@ -139,6 +158,18 @@ class Scene:
     contact_stiffness: float = 1.0
 
     def __post_init__(self) -> None:
+        if not (self.dx > 0.0 and math.isfinite(self.dx)):
+            raise ValueError(f"the spacing dx must be > 0, got {self.dx!r}")
+        if self.particle.diameter / self.dx < MIN_CELLS - 1e-9:
+            raise ValueError(f"the spacing dx {self.dx:g} m gives "
+                             f"{self.particle.diameter / self.dx:.3g} particles across the "
+                             f"{self.particle.diameter:g} m particle; at least {MIN_CELLS} are "
+                             "needed")
+        if not (self.time > 0.0 and math.isfinite(self.time)):
+            raise ValueError(f"the time after contact must be > 0, got {self.time!r}")
+        if self.dump_every is not None and not (self.dump_every > 0.0
+                                                and math.isfinite(self.dump_every)):
+            raise ValueError(f"the dump interval must be > 0, got {self.dump_every!r}")
         if not (self.contact_stiffness > 0.0 and math.isfinite(self.contact_stiffness)):
             raise ValueError(f"the contact stiffness must be > 0, got {self.contact_stiffness!r}")
         if self.tension not in ("cutoff", "none"):
