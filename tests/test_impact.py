@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -218,3 +220,20 @@ def test_each_atom_reports_its_step_limit(tmp_path: Path) -> None:
         assert np.all(limit > 0.0) and np.all(np.isin(kind, (1, 2, 3, 4)))
         assert np.min(limit) == pytest.approx(steps[frame.step], rel=1e-14)
         assert kind[np.argmin(limit)] == 1
+
+
+@pytest.mark.parametrize(("flags", "message"), [
+    (["--level", "9"], "--level must be 1 to 8, got 9"),
+    (["--np", "0"], "--np must be at least 1, got 0"),
+    (["--var", "hfac"], "--var takes NAME=VALUE"),
+])
+def test_impact_runner_names_bad_arguments(tmp_path: Path, flags: list[str],
+                                           message: str) -> None:
+    # the runner stops before it makes its output folder or starts LAMMPS
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, str(EXAMPLES / "cold-spray-al-ti" / "run.py"),
+                           "--out", str(out), *flags], capture_output=True, text=True,
+                          check=False, timeout=60)
+    assert proc.returncode == 2
+    assert message in proc.stderr
+    assert not out.exists()

@@ -148,6 +148,12 @@ def main() -> None:
     parser.add_argument("--analyse", action="store_true",
                         help="do not run: evaluate the dump and log.txt already in DIR")
     args = parser.parse_args()
+    if not 1 <= args.level <= 8:
+        parser.error(f"--level must be 1 to 8, got {args.level}")
+    if args.np < 1:
+        parser.error(f"--np must be at least 1, got {args.np}")
+    if any("=" not in item for item in args.var):
+        parser.error("--var takes NAME=VALUE")
     tag = f"{args.case}-level{args.level}" + ("" if args.conduction == "yes" else "-nocond")
     out = args.out or HERE / "output" / tag
     out.mkdir(parents=True, exist_ok=True)
