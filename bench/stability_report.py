@@ -1,6 +1,7 @@
 """Assemble docs/stability.md from the results of the stability studies.
 
 Reads docs/data/stability_map.json (bench/stability_map.py),
+docs/data/axis_stagnation.json (bench/axis_stagnation.py),
 docs/data/stiff_conduction.json (bench/stiff_conduction.py) and
 docs/data/tensile.json (bench/tensile_study.py); counts the bad-input cases of
 tests/test_errors.py.
@@ -77,6 +78,58 @@ def map_section(data):
          + stiffer_remark(runs) + through_remark(runs)),
     ]
     lines += ["", "![stability map](figures/stability_map.png)", ""]
+    return lines
+
+
+def axis_section(data):
+    """The particle's axis column at the centre of the impact (bench/axis_stagnation.py)."""
+    if data is None:
+        return ["(run `python bench/axis_stagnation.py`)", ""]
+    lines = [
+        (f"Produced by `{data['command']}`: examples/stability-map/in.map (Al on Ti, level "
+         f"{data['level']}, the map's defaults), each speed to 5 ns after contact or its stop; "
+         "the Al particles of the axis column at the interface (r < 1 um, within 1 um of the "
+         "lowest Al particle there), frame by frame every 0.5 ns. The particle starts at "
+         "473 K; the paper's Al melts at 903 K."),
+        "",
+        ("| v (m/s) | stopped (ns) | T median (K) | T max (K) | spread of v_z (m/s) | "
+         "fastest inward v_r (m/s) | smallest r (um) |"),
+        "|---|---|---|---|---|---|---|",
+    ]
+    def span(rows, key):
+        values = [row[key] for row in rows]
+        return f"{min(values):.0f}-{max(values):.0f}"
+
+    for r in data["runs"]:
+        rows = r["rows"]
+        lines.append(
+            f"| {r['v']:g} | {fmt(r['stopped_ns'], '.2f')} | {span(rows, 'T_median_K')} | "
+            f"{span(rows, 'T_max_K')} | {span(rows, 'vz_spread_m_s')} | "
+            f"{min(row['vr_min_m_s'] for row in rows):.0f} | "
+            f"{min(row['r_min_um'] for row in rows):.3f} |")
+    slow = min(data["runs"], key=lambda r: r["v"])
+    fast = [r for r in data["runs"] if r["stopped_ns"] is not None]
+    lines += [
+        "",
+        (f"Findings: at {slow['v']:g} m/s the column stays below "
+         f"{max(row['T_max_K'] for row in slow['rows']):.0f} K and its axial velocities "
+         f"scatter by at most {max(row['vz_spread_m_s'] for row in slow['rows']):.0f} m/s. "
+         + " ".join(
+             f"At {r['v']:g} m/s its median temperature is "
+             f"{min(row['T_median_K'] for row in r['rows']):.0f}-"
+             f"{max(row['T_median_K'] for row in r['rows']):.0f} K from the first frame on, "
+             f"its axial velocities scatter by up to "
+             f"{max(row['vz_spread_m_s'] for row in r['rows']):.0f} m/s and particles move "
+             f"towards the axis at up to {-min(row['vr_min_m_s'] for row in r['rows']):.0f} "
+             f"m/s, until the run stops at {r['stopped_ns']:.2f} ns."
+             for r in fast)
+         + " The Al at the centre of the impact, near its melting point and with little "
+         "strength left, loses its lattice order next to the axis from the first nanosecond: "
+         "its rings converge on the axis and pass into the Ti there (the stop of the map). "
+         "A stiffer contact (above) holds the bodies apart longer; nothing built yet treats "
+         "the disorder itself."),
+        "",
+    ]
     return lines
 
 
@@ -259,6 +312,8 @@ def main() -> None:
         "",
     ]
     lines += map_section(load("stability_map.json"))
+    lines += ["## The axis column at the centre of the impact", ""]
+    lines += axis_section(load("axis_stagnation.json"))
     lines += ["## Stiff conduction: sub-cycling and RKL2 super time steps", ""]
     lines += stiff_section(load("stiff_conduction.json"))
     lines += ["## Tensile instability", ""]
