@@ -5,6 +5,7 @@ default), reads back its summary.json, its figures and its ParaView series, and 
 the page with the command lines, what each run reached and its key numbers.
 
     python bench/new_scenes.py [--np 2] [--only NAME ...] [--out DIR (default runs/new-scenes)]
+    python bench/new_scenes.py --rewrite     (the page from docs/data/new_scenes.json)
 """
 
 from __future__ import annotations
@@ -93,7 +94,7 @@ def run(name: str, ranks: int, out: Path) -> dict:
         "exit_code": proc.returncode, "wall_s": wall, "summary": summary,
         "figures": len(list(folder.glob("fields_*.png"))),
         "vtu_frames": frames, "vtu_points_last": points, "particles": particles,
-        "depth_m": depth(folder),
+        "depth_m": depth(folder), "commit": commit(),
     }
     if proc.returncode:
         print(proc.stdout[-2000:], proc.stderr[-2000:], sep="\n")
@@ -152,6 +153,16 @@ def write(records: list[dict], ranks: int) -> None:
     lines = [
         "# New scenes, one command each",
         "",
+        ("| scene | particles | reached | energy error (%) | viscous heat (%) | "
+         "particle T max (K) | particle eps_p p95 | target T max (K) | depth (um) | removed | "
+         "figures | series | wall (s) | stop | warnings |"),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        *[row(r) for r in records],
+        "",
+        findings(records),
+        "",
+        "## Method",
+        "",
         ("Each row is one `axisph impact` line as a user types it (the commands below), on "
          f"{ranks} ranks of this 2-core machine, at the scene builder's defaults otherwise. "
          "'Reached' is the simulated time after the first contact against `--time`; "
@@ -163,14 +174,6 @@ def write(records: list[dict], ranks: int) -> None:
          "and the points of its last frame read back with meshio. All from `summary.json` "
          "of each run."),
         "",
-        ("| scene | particles | reached | energy error (%) | viscous heat (%) | "
-         "particle T max (K) | particle eps_p p95 | target T max (K) | depth (um) | removed | "
-         "figures | series | wall (s) | stop | warnings |"),
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
-        *[row(r) for r in records],
-        "",
-        findings(records),
-        "",
         "## The commands",
         "",
     ]
@@ -180,8 +183,9 @@ def write(records: list[dict], ranks: int) -> None:
         "",
         "## How these were made",
         "",
-        (f"- `python bench/new_scenes.py --np {ranks}` at commit {commit()} (with the changes "
-         "of the working tree, if any); the records are in docs/data/new_scenes.json"),
+        (f"- `python bench/new_scenes.py --np {ranks}` at commit "
+         f"{', '.join(sorted({r.get('commit', '?') for r in records}))} (with the changes of "
+         "the working tree, if any); the records are in docs/data/new_scenes.json"),
         "",
     ]
     DOC.write_text("\n".join(lines))
@@ -192,9 +196,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--only", nargs="*", choices=sorted(SCENES))
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "new-scenes")
+    parser.add_argument("--rewrite", action="store_true",
+                        help="write the page from docs/data/new_scenes.json, run nothing")
     args = parser.parse_args(argv)
     old = {r["name"]: r for r in json.loads(RECORD.read_text())} if RECORD.exists() else {}
-    for name in args.only or SCENES:
+    for name in [] if args.rewrite else args.only or SCENES:
         old[name] = run(name, args.np, args.out)
         RECORD.write_text(json.dumps([old[n] for n in SCENES if n in old], indent=1))
     write([old[n] for n in SCENES if n in old], args.np)
