@@ -305,7 +305,7 @@ def main() -> None:
     lines = [
         "# Stability on stiff and extreme cases",
         "",
-        ("Regenerate this page with the three studies below (each writes its data file) "
+        ("Regenerate this page with the four studies below (each writes its data file) "
          "and then `python bench/stability_report.py`."),
         "",
         "## Stability map",
