@@ -1,14 +1,18 @@
 """The particle's axis column at the centre of the impact, at 550, 1000 and 1500 m/s.
 
     python bench/axis_stagnation.py [--speeds 550 1000 1500] [--tend 5e-9] [--level 2]
+                                    [--variants]
 
 Runs examples/stability-map/in.map (Al on Ti, the map's defaults) at each speed to --tend
 after contact, or to its stop, with a dump every 0.5 ns, and follows the Al particles of
 the axis column at the interface (r < 1 um, within 1 um of the lowest Al particle there):
 their temperatures, the spread of their axial velocities, their fastest inward radial
 velocity and the smallest radius any of them reaches. The runs that stop on the embed check
-(docs/stability.md) show where the column goes before. Writes
-docs/data/axis_stagnation.json for bench/stability_report.py.
+(docs/stability.md) show where the column goes before. --variants also runs 1000 and
+1500 m/s to 40 ns with other settings of pair_style axisph (VARIANTS): whether each
+stops, the largest share of an atom's kernel sum from the other body (the embed check
+stops a run above 0.85) and the plate particles inside the particle on the axis at the
+end. Writes docs/data/axis_stagnation.json for bench/stability_report.py.
 """
 
 from __future__ import annotations
@@ -22,11 +26,24 @@ from pathlib import Path
 import numpy as np
 from axisph.dump import read_dump
 from axisph.runner import run_lammps
+from axisph.thermo import thermo_tables
 from common import DATA, EXAMPLES
+from stability_map import axis_mixing
 
 DECK = EXAMPLES / "stability-map" / "in.map"
 COLUMN = 1e-6
 AL = 1
+# the pair style of in.map and the variants run against it
+PAIR_STYLE = "pair_style  axisph viscosity 1.0 2.0 0.01"
+VARIANTS = {
+    "default (Balsara switch, h = 2 dx)": PAIR_STYLE,
+    "no switch (viscosity monaghan)": "pair_style  axisph viscosity monaghan 1.0 2.0 0.01",
+    "Cullen-Dehnen switch": "pair_style  axisph viscosity cullen 1.0 2.0 0.01",
+    "viscosity alpha 2, beta 4": "pair_style  axisph viscosity 2.0 4.0 0.01",
+    "momentum shepard": PAIR_STYLE + " momentum shepard",
+    "h = 1.6 dx": PAIR_STYLE + " hfac 1.6",
+    "h = 2.5 dx": PAIR_STYLE + " hfac 2.5",
+}
 
 
 def column_rows(dump: Path) -> list[dict]:
@@ -59,19 +76,46 @@ def run(speed: float, tend: float, level: int) -> dict:
                 "error": error, "rows": column_rows(Path(tmp) / "map.dump")}
 
 
+def variant(name: str, speed: float, level: int) -> dict:
+    """in.map at ``speed`` to 40 ns with the pair style of VARIANTS[name]."""
+    text = DECK.read_text()
+    assert PAIR_STYLE + "\n" in text, "in.map's pair style changed"
+    with tempfile.TemporaryDirectory() as tmp:
+        deck = Path(tmp) / "in.map"
+        deck.write_text(text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n"))
+        result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
+                            variables={"v": speed, "tend": 40e-9, "level": level})
+        error = next((ln for ln in result.output.splitlines() if ln.startswith("ERROR")), "")
+        stop = re.search(r"\(t = (\S+?)\)", error)
+        tables = [t for t in thermo_tables(result.output) if "f_sph[12]" in t]
+        embedded = max(float(np.max(t["f_sph[12]"])) for t in tables) if tables else None
+        drift = re.findall(r"drift \S+ \((\S+) % of the reference", result.output)
+        dx = 10e-6 / {1: 25, 2: 38, 3: 50, 4: 75, 5: 100}[level]
+        return {"variant": name, "v": speed, "stopped_ns": 1e9 * float(stop.group(1))
+                if stop else None, "embedded_max": embedded,
+                "energy_drift_percent": float(drift[-1]) if drift else None,
+                "axis_mixed": axis_mixing(Path(tmp) / "map.dump", dx) if not stop else None}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", type=float, nargs="+", default=[550.0, 1000.0, 1500.0])
     parser.add_argument("--tend", type=float, default=5e-9)
     parser.add_argument("--level", type=int, default=2)
+    parser.add_argument("--variants", action="store_true")
     args = parser.parse_args()
     runs = [run(v, args.tend, args.level) for v in args.speeds]
+    variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in VARIANTS
+                ] if args.variants else []
     command = ("python bench/axis_stagnation.py --speeds "
                + " ".join(f"{v:g}" for v in args.speeds) + f" --tend {args.tend:g} "
-               f"--level {args.level}")
+               f"--level {args.level}" + (" --variants" if args.variants else ""))
     out = DATA / "axis_stagnation.json"
-    out.write_text(json.dumps({"command": command, "level": args.level, "runs": runs},
-                              indent=1))
+    out.write_text(json.dumps({"command": command, "level": args.level, "runs": runs,
+                               "variants": variants}, indent=1))
+    for r in variants:
+        print(f"{r['v']:6g} m/s {r['variant']:36s} stopped {r['stopped_ns']} embedded "
+              f"{r['embedded_max']} mixed {r['axis_mixed']} drift {r['energy_drift_percent']}")
     for r in runs:
         for row in r["rows"]:
             print(f"{r['v']:6g} m/s {row['t_ns']:5.2f} ns  T max {row['T_max_K']:6.0f} K  "

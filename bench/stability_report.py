@@ -130,7 +130,53 @@ def axis_section(data):
          "the disorder itself."),
         "",
     ]
+    variants = data.get("variants") or []
+    if variants:
+        lines += [
+            ("The same two speeds to 40 ns with other settings of pair_style axisph "
+             "(`--variants`): 'embedded' is the largest share of an atom's kernel sum from "
+             "the other body during the run (the embed check stops a run above 0.85), "
+             "'inside' the plate particles of the two columns next to the axis that lie "
+             "above the particle's lowest atom there at the end."),
+            "",
+            ("| variant | v (m/s) | result | embedded (thermo rows) | inside at the end | "
+             "energy drift (%) |"),
+            "|---|---|---|---|---|---|",
+        ]
+        for r in variants:
+            result = ("completed" if r["stopped_ns"] is None
+                      else f"stopped at {r['stopped_ns']:.2f} ns")
+            inside = "-" if r["axis_mixed"] is None else str(r["axis_mixed"])
+            lines.append(f"| {r['variant']} | {r['v']:g} | {result} | "
+                         f"{fmt(r['embedded_max'], '.3f')} | {inside} | "
+                         f"{fmt(r['energy_drift_percent'], '+.3f')} |")
+        done = [r for r in variants if r["stopped_ns"] is None]
+        mixed = [r for r in done if r["axis_mixed"]]
+        lines += [
+            "",
+            (f"Findings: {len(done)} of {len(variants)} of these runs reach 40 ns; in "
+             f"{len(mixed)} of them plate particles end inside the particle on the axis "
+             "all the same: the bodies pass into each other on the axis with other settings "
+             "too, where the embed check does not trip; the default is the setting on which "
+             "it trips." + apart_remark(variants)),
+            "",
+        ]
     return lines
+
+
+def apart_remark(variants) -> str:
+    """The settings that keep the bodies apart on the axis at every speed run."""
+    names = dict.fromkeys(r["variant"] for r in variants)
+    apart = [n for n in names if all(r["stopped_ns"] is None and r["axis_mixed"] == 0
+                                     and r["embedded_max"] < 0.6
+                                     for r in variants if r["variant"] == n)]
+    if not apart:
+        return " No setting tried keeps them apart at both speeds."
+    return (" Only " + ", ".join(apart) + " keeps them apart at both speeds (its embedded "
+            "share at most " + ", ".join(f"{r['embedded_max']:.2f}" for r in variants
+                                         if r["variant"] in apart)
+            + ", nothing inside at the end): a lead for the axis, not yet checked beyond "
+            "these runs.")
 
 
 def stiffer_remark(runs) -> str:
