@@ -28,7 +28,7 @@ from axisph.dump import read_dump
 from axisph.runner import run_lammps
 from axisph.thermo import thermo_tables
 from common import DATA, EXAMPLES
-from stability_map import axis_mixing
+from stability_map import axis_mixing, spacing_of
 
 DECK = EXAMPLES / "stability-map" / "in.map"
 COLUMN = 1e-6
@@ -65,15 +65,21 @@ def column_rows(dump: Path) -> list[dict]:
     return rows
 
 
+def stop_of(output: str) -> tuple[str, float | None]:
+    """The error line of a run and the time (ns) it names, if it stopped."""
+    error = next((ln for ln in output.splitlines() if ln.startswith("ERROR")), "")
+    stop = re.search(r"\(t = (\S+?)\)", error)
+    return error, 1e9 * float(stop.group(1)) if stop else None
+
+
 def run(speed: float, tend: float, level: int) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         result = run_lammps(DECK, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": tend, "tdump": 0.5e-9,
                                        "level": level})
-        error = next((ln for ln in result.output.splitlines() if ln.startswith("ERROR")), "")
-        stop = re.search(r"\(t = (\S+?)\)", error)
-        return {"v": speed, "stopped_ns": 1e9 * float(stop.group(1)) if stop else None,
-                "error": error, "rows": column_rows(Path(tmp) / "map.dump")}
+        error, stopped = stop_of(result.output)
+        return {"v": speed, "stopped_ns": stopped, "error": error,
+                "rows": column_rows(Path(tmp) / "map.dump")}
 
 
 def variant(name: str, speed: float, level: int) -> dict:
@@ -85,16 +91,15 @@ def variant(name: str, speed: float, level: int) -> dict:
         deck.write_text(text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n"))
         result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": 40e-9, "level": level})
-        error = next((ln for ln in result.output.splitlines() if ln.startswith("ERROR")), "")
-        stop = re.search(r"\(t = (\S+?)\)", error)
+        _, stopped = stop_of(result.output)
         tables = [t for t in thermo_tables(result.output) if "f_sph[12]" in t]
         embedded = max(float(np.max(t["f_sph[12]"])) for t in tables) if tables else None
         drift = re.findall(r"drift \S+ \((\S+) % of the reference", result.output)
-        dx = 10e-6 / {1: 25, 2: 38, 3: 50, 4: 75, 5: 100}[level]
-        return {"variant": name, "v": speed, "stopped_ns": 1e9 * float(stop.group(1))
-                if stop else None, "embedded_max": embedded,
+        mixed = (axis_mixing(Path(tmp) / "map.dump", spacing_of(result.output))
+                 if stopped is None else None)
+        return {"variant": name, "v": speed, "stopped_ns": stopped, "embedded_max": embedded,
                 "energy_drift_percent": float(drift[-1]) if drift else None,
-                "axis_mixed": axis_mixing(Path(tmp) / "map.dump", dx) if not stop else None}
+                "axis_mixed": mixed}
 
 
 def main() -> None:

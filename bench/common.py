@@ -38,6 +38,12 @@ SHORT_IMPACT = {"tend": 2e-9, "tdump": 2e-9, "restart": 0}
 SUMMARY = (*HEADLINE, "viscous_heat_of_KE0", "energy_error_of_KE0")
 
 
+def head_commit() -> str:
+    """The short hash of the repository's HEAD ('' outside a git checkout)."""
+    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                          capture_output=True, text=True, check=False).stdout.strip()
+
+
 def checked(result: RunResult, what: str = "LAMMPS") -> RunResult:
     """``result``, or exit with the end of its output if the run failed."""
     if not result.ok:

@@ -17,12 +17,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import tempfile
 from pathlib import Path
 
 from axisph.runner import run_lammps
-from common import IMPACT, ROOT, SHORT_IMPACT, build, build_commit, checked
+from common import IMPACT, ROOT, SHORT_IMPACT, build, build_commit, checked, head_commit
 from performance import axisph_heat, axisph_mech
 
 
@@ -81,8 +80,7 @@ def main() -> None:
         print(f"{scene:34s} {a:14.3f} s {b:12.3f} s {a / b:7.2f}")
         rows.append({"scene": scene, "base": a, "head": b})
     if args.json:
-        head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
-                              stdout=subprocess.PIPE, text=True, check=True).stdout.strip()
+        head = head_commit()
         command = (f"python bench/compare_builds.py --base {args.base} --level {args.level} "
                    f"--repeat {args.repeat} --n {args.n} --np {args.np}")
         args.json.write_text(json.dumps({"command": command, "base": args.base, "ranks": args.np,

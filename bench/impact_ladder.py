@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt
 from axisph.dump import read_dump
 from axisph.impact import HEADLINE, SHOWN, key_numbers, shown
 from axisph.thermo import parse_log
-from common import DATA, DOCS, IMPACT_OUTPUT, IMPACT_RUN, ROOT
+from common import DATA, DOCS, IMPACT_OUTPUT, IMPACT_RUN, head_commit
 
 # the headline numbers, the splat radius without the fastest edge jet
 QUANTITIES = (*HEADLINE[:3], "splat_radius_p99_40ns_um")
@@ -96,8 +96,7 @@ def main() -> None:
     fig.savefig(figs / "impact_error_time.png", dpi=120)
     plt.close(fig)
 
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True, check=False).stdout.strip()
+    commit = head_commit()
     command = (f"python bench/impact_ladder.py --levels {' '.join(map(str, args.levels))} "
                f"--nocond-levels {' '.join(map(str, args.nocond_levels))} --np {args.np}"
                + (f" --reference-levels {' '.join(map(str, args.reference_levels))}"

@@ -22,7 +22,7 @@ from xml.etree import ElementTree
 import meshio
 from axisph.dump import read_dump
 from axisph.runner import duration
-from common import DATA, DOCS, ROOT
+from common import DATA, DOCS, ROOT, head_commit
 
 DOC = DOCS / "new-scenes.md"
 RECORD = DATA / "new_scenes.json"
@@ -94,7 +94,7 @@ def run(name: str, ranks: int, out: Path) -> dict:
         "exit_code": proc.returncode, "wall_s": wall, "summary": summary,
         "figures": len(list(folder.glob("fields_*.png"))),
         "vtu_frames": frames, "vtu_points_last": points, "particles": particles,
-        "depth_m": depth(folder), "commit": commit(),
+        "depth_m": depth(folder), "commit": head_commit(),
     }
     if proc.returncode:
         print(proc.stdout[-2000:], proc.stderr[-2000:], sep="\n")
@@ -121,11 +121,6 @@ def row(r: dict) -> str:
             f"{key('target_T_max_K', 1, '.0f')} | {deep} | {s.get('removed_particles', 0)} | "
             f"{r['figures']} | {r['vtu_frames']} ({r['vtu_points_last']} points) | "
             f"{r['wall_s']:.0f} | {stop} | {warn} |")
-
-
-def commit() -> str:
-    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
-                          capture_output=True, text=True, check=False).stdout.strip()
 
 
 def findings(records: list[dict]) -> str:

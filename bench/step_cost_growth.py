@@ -24,7 +24,6 @@ import argparse
 import json
 import re
 import shutil
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -32,7 +31,7 @@ import numpy as np
 from axisph.dump import read_dump
 from axisph.runner import run_lammps
 from axisph.thermo import thermo
-from common import DATA, IMPACT, checked
+from common import DATA, IMPACT, checked, head_commit
 from scaling_limits import WORK_DSOS, dso_samples
 
 RATE = 499    # perf samples per second of a busy process
@@ -118,8 +117,7 @@ def main() -> None:
         late = sampled_run({"level": args.level, "resume": "a", "tend": args.late_tend,
                             "tdump": 1e-9, "restart": 0, "dump": "impact.dump"}, work / "late")
         print(f"late: {late['per_step_last_s']:.3f} s per step", flush=True)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True, check=False).stdout.strip()
+    commit = head_commit()
     out = {"command": (f"python bench/step_cost_growth.py --level {args.level} --restart "
                        f"DIR/{args.restart.name} --late-tend {args.late_tend:g} --early-tend "
                        f"{args.early_tend:g}"),

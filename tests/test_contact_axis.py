@@ -467,4 +467,3 @@ def test_bodies_passing_through_each_other_on_the_axis_are_named(tmp_path: Path)
                         result.error)
     assert message, result.error[-1500:]
     assert float(message.group(1)) < 4.0 and float(message.group(2)) > 2.0
-

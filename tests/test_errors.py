@@ -292,4 +292,5 @@ def test_a_lone_particle_on_another_body_is_not_embedded(tmp_path: Path) -> None
     inside = run_text(head + "create_atoms 2 single 1.6e-6 2.6e-6 0 units box\n" + FIX
                       + PAIR + MAT.format(extra="") + run, tmp_path, name="in.inside")
     assert "is inside another body at step 0" in inside.output
-    assert "the contact is too soft" in inside.output and "rings have converged" not in inside.output
+    assert "the contact is too soft" in inside.output
+    assert "rings have converged" not in inside.output

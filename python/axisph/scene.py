@@ -43,6 +43,8 @@ PAPER_PLATE, DENSE_PLATE = 0.5, 2.0
 SUPPORT = 4.0
 # the fewest particles across the particle's diameter: one kernel support
 MIN_CELLS = int(SUPPORT)
+# the neighbour skin in spacings: a list lasts several steps
+SKIN = 0.4
 # dump columns under the names the scene's dumps give them (dump_modify colname)
 FIX_COLUMNS = {3: "pressure", 4: "sig_zz", 5: "sig_rr", 6: "sig_tt", 7: "sig_zr",
                8: "von_mises", 9: "energy", 10: "yield"}
@@ -267,7 +269,7 @@ create_box  2 box
 {target_atoms}
 group       particle type 1
 group       target type 2
-neighbor    $(0.4*v_dx) bin   # skin 0.4 dx: a list lasts several steps
+neighbor    $({skin}*v_dx) bin   # skin {skin} dx: a list lasts several steps
 neigh_modify every 1 delay 0 check yes
 
 fix         sph all axisph axisymmetric ${{dx}} outside {outside} {fix_keywords}
@@ -319,11 +321,11 @@ print       "axisph scene: done at $(time)"
 # rank creates (and allocates room for) its share only; balance needs per-type masses (fix
 # axisph gives the atoms their own) and a neighbour and ghost cutoff before the pair style
 COARSE_SPLIT_ATOMS = 50000
-COARSE_SPLIT = """# the ranks split the box on a copy of the bodies at 8 spacings first: each then creates
-# (and allocates room for) its share of the atoms only
+COARSE_SPLIT = """# the ranks split the box on a copy of the bodies at 8 spacings first: each
+# then creates (and allocates room for) its share of the atoms only
 mass        * 1.0
-neighbor    $(0.4*v_dx) bin
-comm_modify cutoff $(4*v_dx)
+neighbor    $({skin}*v_dx) bin
+comm_modify cutoff $({support:g}*v_dx)
 lattice     sq $(8*v_dx) origin 0.5 0.5 0.0
 create_atoms 1 region particle
 {target_atoms}balance     1.0 rcb
@@ -371,14 +373,17 @@ def _deck(scene: Scene) -> str:
     area = (math.pi / 8.0 * p.diameter ** 2 if p.shape == "sphere" else radius * p.height)
     if plate:
         area += pr * pt
-    coarse_split = COARSE_SPLIT.format(target_atoms=target_atoms + "\n" if target_atoms else "") \
-        if area / dx ** 2 > COARSE_SPLIT_ATOMS else ""
+    coarse_split = ""
+    if area / dx ** 2 > COARSE_SPLIT_ATOMS:
+        coarse_split = COARSE_SPLIT.format(
+            target_atoms=f"{target_atoms}\n" if target_atoms else "", skin=SKIN,
+            support=SUPPORT)
     tdump = scene.dump_every or scene.time / 4.0
     steps_per_line = 20 if (width / dx) * (top / dx) < 2e5 else 50
     target = "a plate of " + plate.material if plate else "a rigid wall"
     return DECK.format(
         title=f"{p.material} {p.shape} (D = {p.diameter:g} m) at {p.velocity:g} m/s on "
-              f"{target}, dx = {dx:g} m",
+              f"{target}, dx = {dx:g} m", skin=SKIN,
         dx=dx, v=p.velocity, gap=gap, tend=scene.time, tdump=tdump,
         xcells=math.ceil(width / dx) + 4, ylo=ylo, ycells=math.ceil(top / dx),
         particle_region=region, target_region=target_region, coarse_split=coarse_split,
