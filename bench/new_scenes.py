@@ -20,7 +20,6 @@ from pathlib import Path
 from xml.etree import ElementTree
 
 import meshio
-from axisph.dump import read_dump
 from axisph.runner import duration
 from common import DATA, DOCS, ROOT, head_commit
 
@@ -61,20 +60,6 @@ def series_points(folder: Path) -> tuple[int, int]:
     return len(files), len(mesh.points)
 
 
-def depth(folder: Path) -> float | None:
-    """How deep the particle's lowest atom got below the plate's top (m) over the dumps;
-    None on a wall."""
-    dump = folder / "scene.dump"
-    if not dump.is_file():
-        return None
-    frames = read_dump(dump)
-    plate = frames[0]["type"] == 2
-    if not plate.any():
-        return None
-    top = float(frames[0]["y"][plate].max())
-    return max(top - float(f["y"][f["type"] == 1].min()) for f in frames)
-
-
 def run(name: str, ranks: int, out: Path) -> dict:
     what, flags = SCENES[name]
     folder = out / name
@@ -94,7 +79,8 @@ def run(name: str, ranks: int, out: Path) -> dict:
         "exit_code": proc.returncode, "wall_s": wall, "summary": summary,
         "figures": len(list(folder.glob("fields_*.png"))),
         "vtu_frames": frames, "vtu_points_last": points, "particles": particles,
-        "depth_m": depth(folder), "commit": head_commit(),
+        "depth_m": summary.get("key_numbers", {}).get("penetration_depth_m"),
+        "commit": head_commit(),
     }
     if proc.returncode:
         print(proc.stdout[-2000:], proc.stderr[-2000:], sep="\n")

@@ -137,6 +137,14 @@ def test_scene_run_conserves_and_sums_up(tmp_path: Path) -> None:
     # the key numbers are those of the last frame
     part = last["type"] == 1
     assert keys["particle_T_max_K"] == pytest.approx(float(last["d_temp"][part].max()))
+    # but the depth, the deepest the particle's lowest atom got below the plate's top over
+    # the frames: the Cu particle goes into the softer Al, by more than half a spacing and
+    # by less than its radius in 4 ns
+    first = result.frames[0]
+    top = first["y"][first["type"] == 2].max()
+    deepest = max(top - f["y"][f["type"] == 1].min() for f in result.frames)
+    assert keys["penetration_depth_m"] == pytest.approx(float(deepest))
+    assert 0.5 * CU_ON_AL.dx < keys["penetration_depth_m"] < 5e-6
 
 
 def test_the_default_plate_is_thicker_under_a_denser_particle() -> None:

@@ -450,6 +450,9 @@ def summarise(scene: Scene, output: str, dump: Path, wall: float) -> dict:
         if frames:
             summary["key_numbers"] = key_numbers(frames[-1], scene)
             summary["key_numbers"]["time_s"] = frames[-1].time
+            depth = penetration_depth(frames)
+            if depth is not None:
+                summary["key_numbers"]["penetration_depth_m"] = depth
             summary["warnings"] = warnings(frames, scene)
     return summary
 
@@ -473,6 +476,16 @@ def warnings(frames: list[Frame], scene: Scene) -> list[str]:
                        "heats numerically; give a thicker plate (--plate-thickness)")
             break
     return out
+
+
+def penetration_depth(frames: list[Frame]) -> float | None:
+    """How far the particle's lowest atom got below the plate's highest atom of the first
+    frame, the largest over the frames (m); None without a plate."""
+    plate = frames[0]["type"] == TARGET
+    if not plate.any():
+        return None
+    top = float(frames[0]["y"][plate].max())
+    return max(top - float(f["y"][f["type"] == PARTICLE].min()) for f in frames)
 
 
 def key_numbers(frame: Frame, scene: Scene) -> dict[str, float]:
@@ -522,6 +535,7 @@ KEY_LABELS = {
     "target_heating_p99_K": ("target heating, 99th percentile", "K", 1.0),
     "target_epsp_max": ("target eq. plastic strain, largest", "", 1.0),
     "jet_particles": ("particle atoms beyond the plate's rim", "", 1.0),
+    "penetration_depth_m": ("particle depth below the plate's top, largest", "um", 1e6),
 }
 
 
