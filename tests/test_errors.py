@@ -294,3 +294,18 @@ def test_a_lone_particle_on_another_body_is_not_embedded(tmp_path: Path) -> None
     assert "is inside another body at step 0" in inside.output
     assert "the contact is too soft" in inside.output
     assert "rings have converged" not in inside.output
+
+
+def test_a_dump_every_time_below_the_step_is_warned_of_once(tmp_path: Path) -> None:
+    """LAMMPS writes a dump every/time whose interval is below the step at irregular steps,
+    and can stop writing it when the step changes: fix axisph warns once for that dump, and
+    not for one whose interval is longer than the step."""
+    run = ("dump short all custom 1 short.dump id x y\ndump_modify short every/time 1e-13\n"
+           "dump long all custom 1 long.dump id x y\ndump_modify long every/time 1e-9\n"
+           "run 5\nrun 5\n")
+    result = run_text(deck(coeffs=MAT.format(extra=""), run=run), tmp_path)
+    assert result.returncode == 0, result.output[-1500:]
+    warned = [x for x in result.output.splitlines() if "is written every" in x]
+    assert len(warned) == 1, warned
+    assert warned[0].startswith("WARNING: Fix axisph: dump short is written every 1e-13 ")
+    assert "less than the step" in warned[0]

@@ -17,6 +17,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "library.h"
 #include "memory.h"
 #include "modify.h"
 #include "output.h"
@@ -833,6 +834,7 @@ void FixAxisph::setup(int)
   // the rates of the step before), unless the file was written before any step was set
   for (int i = 0; i < atom->nlocal; i++) peratom[i][P_DTLIMIT] = peratom[i][P_DTKIND] = 0.0;
   if (!resumed || !has_step) update_timestep();
+  check_dump_intervals();
   resumed = false;
   if (conduction && conduction->rate_step() == update->ntimestep) check_conduction_step();
   fill_peratom();
@@ -1191,6 +1193,7 @@ void FixAxisph::end_of_step()
   if (mech) check_contact();
   // a heat-only scene keeps its step: density and conductivity do not change
   if (mech) update_timestep();
+  check_dump_intervals();
   if (conduction && conduction->rate_step() == update->ntimestep) check_conduction_step();
   fill_peratom();
 }
@@ -1371,6 +1374,32 @@ void FixAxisph::update_timestep()
     for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
     // dumps written every/time reschedule their next step with the new dt
     output->reset_dt();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS schedules a dump written every/time from the step: with an
+   interval below the step it writes the dump at irregular steps and, once
+   the step changes, can stop writing it; say so once for each such dump
+------------------------------------------------------------------------- */
+
+void FixAxisph::check_dump_intervals()
+{
+  for (int i = 0; i < output->ndump; i++) {
+    const double every = output->every_time_dump[i];
+    if (!output->mode_dump[i] || every <= 0.0 || every >= update->dt) continue;
+    // the dump class is not among the headers of the LAMMPS wheel; the library names it
+    char id[256] = "";
+    lammps_id_name(lmp, "dump", i, id, sizeof(id));
+    if (!short_dumps.insert(id).second) continue;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix axisph: dump {} is written every {:.6g} of simulated time, less "
+                     "than the step {:.6g} at step {}: LAMMPS writes such a dump at "
+                     "irregular steps and can stop writing it when the step changes; use "
+                     "dump_modify every/time with an interval of at least the step, or a "
+                     "dump every N steps",
+                     id, every, update->dt, update->ntimestep);
   }
 }
 

@@ -16,6 +16,7 @@ FixStyle(axisph,FixAxisph);
 #include "axisph_halo.h"
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,7 @@ class FixAxisph : public Fix {
   bigint natoms_restart;                // atoms when the restart record was read
   bool has_step;                        // the fix has set the time step (or its file had)
   bool checksum_due;                    // a restart checksum waits for the state
+  std::set<std::string> short_dumps;    // dumps warned of an interval below the step
   uint64_t checksum_file;               // checksum of the state the restart file holds
   // energy watchdog: total energy at the start of the run, work of other forces since,
   // the largest kinetic energy, the energy scale the drift is measured against
@@ -178,6 +180,7 @@ class FixAxisph : public Fix {
   std::string axis_convergence(tagint);
   double current_time() const;
   void update_timestep();
+  void check_dump_intervals();
   void check_conduction_step();
   void fill_peratom();
   void start_state();
