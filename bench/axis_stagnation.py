@@ -1,7 +1,7 @@
 """The particle's axis column at the centre of the impact, at 550, 1000 and 1500 m/s.
 
     python bench/axis_stagnation.py [--speeds 550 1000 1500] [--tend 5e-9] [--level 2]
-                                    [--variants]
+                                    [--variants] [--ringing]
 
 Runs examples/stability-map/in.map (Al on Ti, the map's defaults) at each speed to --tend
 after contact, or to its stop, with a dump every 0.5 ns, and follows the Al particles of
@@ -12,7 +12,15 @@ velocity and the smallest radius any of them reaches. The runs that stop on the 
 1500 m/s to 40 ns with other settings of pair_style axisph (VARIANTS): whether each
 stops, the largest share of an atom's kernel sum from the other body (the embed check
 stops a run above 0.85) and the plate particles inside the particle on the axis at the
-end. Writes docs/data/axis_stagnation.json for bench/stability_report.py.
+end, and runs the symmetric elastic plate impact (examples/elastic-impact/in.plate_impact,
+2 x 10 m/s, 0.25 um) with each setting: the stress plateau behind the wave on the three
+rows next to the axis against rho c_L v, the cost of each setting where the impact's
+numbers are read. --ringing also follows the relative axial velocity of the two first rows
+at the contact next to the axis over the first 1.5 ns of each speed, with a dump every
+5 ps, at kappa1 = 0.3 and 0.1 and with contact stiffness 2: its period against that of
+the penalty contact's springs, 2 pi d / sqrt(2 s M / rho) (d the spacing, s the stiffness,
+M = K + 4 G / 3 of the particle's Al), and its RMS about its running mean.
+Writes docs/data/axis_stagnation.json for bench/stability_report.py.
 """
 
 from __future__ import annotations
@@ -20,15 +28,20 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 from axisph.dump import read_dump
+from axisph.materials import load
 from axisph.runner import run_lammps
 from axisph.thermo import thermo_tables
-from common import DATA, EXAMPLES
+from common import DATA, EXAMPLES, PLATE, ROOT
 from stability_map import axis_mixing, spacing_of
+
+sys.path.insert(0, str(ROOT / "tests"))
+from test_mechanics import AL_RHO, C_L, wave_front
 
 DECK = EXAMPLES / "stability-map" / "in.map"
 COLUMN = 1e-6
@@ -102,25 +115,121 @@ def variant(name: str, speed: float, level: int) -> dict:
                 "axis_mixed": mixed}
 
 
+# the pair style of in.plate_impact (its viscosity switch a variable, balsara by default)
+PLATE_STYLE = "pair_style  axisph viscosity ${visc} 1.0 2.0 0.01"
+PLATE_DX = 0.25e-6
+PLATE_ROWS = 3
+
+
+def plate_rows(name: str) -> dict:
+    """The plateau of -sig_zz behind the wave of the elastic plate impact on each of the
+    rows next to the axis, relative to rho c_L v, with the pair style of VARIANTS[name]."""
+    text = PLATE.read_text()
+    assert PLATE_STYLE + "\n" in text, "in.plate_impact's pair style changed"
+    with tempfile.TemporaryDirectory() as tmp:
+        deck = Path(tmp) / "in.plate_impact"
+        deck.write_text(text.replace(PLATE_STYLE + "\n", VARIANTS[name] + "\n"))
+        result = run_lammps(deck, cwd=Path(tmp), variables={"dx": PLATE_DX, "dump": "p.dump"})
+        assert result.ok, result.error
+        frames = [f for f in read_dump(Path(tmp) / "p.dump") if 0.7e-9 < f.time < 1.3e-9]
+    plateau = AL_RHO * C_L * 10.0
+    errors = [float(np.mean([wave_front(f, (k + 0.5) * PLATE_DX, PLATE_DX, plateau)[1]
+                             for f in frames])) / plateau - 1.0 for k in range(PLATE_ROWS)]
+    return {"variant": name, "plateau_error": errors}
+
+
+RING_ROWS = 4.0      # the first rows within this many spacings of the axis
+RING_TIME = 1.5e-9
+RING_SKIP = 0.1e-9   # the first approach of the rows, before they ring
+
+
+def contact_period(dx: float, stiffness: float = 1.0) -> float:
+    """The period 2 pi / omega of a particle on the penalty contact's springs
+    (ContactPenalty::omega2) for the particle's Al."""
+    al = load("Al-paper")
+    modulus = al.bulk_modulus + 4.0 * al.shear_modulus / 3.0
+    return 2.0 * np.pi * dx / np.sqrt(2.0 * stiffness * modulus / al.rho0)
+
+
+def every_step(deck: str) -> str:
+    """The deck with its dump written every step instead of every tdump of time."""
+    line = "every/time ${tdump} "
+    assert line in deck, "the deck's dump_modify line changed"
+    return deck.replace(line, "")
+
+
+def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0) -> dict:
+    """The relative axial velocity of the first Al and Ti rows next to the axis after
+    contact: its period (twice the mean time between crossings of its running mean over
+    one contact period) and its RMS about that mean."""
+    with tempfile.TemporaryDirectory() as tmp:
+        # a frame every step: LAMMPS writes a dump every/time irregularly, and then not at
+        # all, once its interval is shorter than the step
+        deck = Path(tmp) / "in.map"
+        deck.write_text(every_step(DECK.read_text()))
+        result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
+                            variables={"v": speed, "tend": RING_TIME, "kappa1": kappa1,
+                                       "level": level, "cstiff": stiffness})
+        assert result.returncode == 0, result.output[-2000:]
+        dx = spacing_of(result.output)
+        frames = read_dump(Path(tmp) / "map.dump")
+    first = frames[0]
+    rows = {}
+    for kind, lowest in ((AL, True), (2, False)):
+        sel = (first["type"] == kind) & (first["x"] < RING_ROWS * dx)
+        y = first["y"][sel]
+        edge = (y < y.min() + 0.5 * dx) if lowest else (y > y.max() - 0.5 * dx)
+        rows[kind] = first["id"][sel][edge]
+    t = np.array([f.time for f in frames])
+    rel = np.array([f["vy"][np.isin(f["id"], rows[AL])].mean()
+                    - f["vy"][np.isin(f["id"], rows[2])].mean() for f in frames])
+    period = contact_period(dx, stiffness)
+    width = max(3, round(period / np.median(np.diff(t))) | 1)
+    kept = t > RING_SKIP
+    mean = np.convolve(rel, np.ones(width) / width, mode="same")
+    core = kept & (np.arange(len(t)) >= width) & (np.arange(len(t)) < len(t) - width)
+    dev = (rel - mean)[core]
+    crossings = t[core][np.nonzero(np.diff(np.sign(dev)) != 0)[0]]
+    return {"v": speed, "kappa1": kappa1, "stiffness": stiffness,
+            "rows": [int(rows[AL].size), int(rows[2].size)],
+            "period_ns": 2e9 * float(np.mean(np.diff(crossings))) if crossings.size > 2
+            else None,
+            "contact_period_ns": 1e9 * period, "rms_m_s": float(np.sqrt(np.mean(dev ** 2))),
+            "frames": len(t)}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", type=float, nargs="+", default=[550.0, 1000.0, 1500.0])
     parser.add_argument("--tend", type=float, default=5e-9)
     parser.add_argument("--level", type=int, default=2)
     parser.add_argument("--variants", action="store_true")
+    parser.add_argument("--ringing", action="store_true")
     args = parser.parse_args()
     runs = [run(v, args.tend, args.level) for v in args.speeds]
     variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in VARIANTS
                 ] if args.variants else []
+    plate = [plate_rows(name) for name in VARIANTS] if args.variants else []
+    rings = [ringing(v, k, args.level, c) for v in args.speeds
+             for k, c in ((0.3, 1.0), (0.1, 1.0), (0.3, 2.0))] if args.ringing else []
     command = ("python bench/axis_stagnation.py --speeds "
                + " ".join(f"{v:g}" for v in args.speeds) + f" --tend {args.tend:g} "
-               f"--level {args.level}" + (" --variants" if args.variants else ""))
+               f"--level {args.level}" + (" --variants" if args.variants else "")
+               + (" --ringing" if args.ringing else ""))
     out = DATA / "axis_stagnation.json"
     out.write_text(json.dumps({"command": command, "level": args.level, "runs": runs,
-                               "variants": variants}, indent=1))
+                               "variants": variants, "plate": plate,
+                               "plate_dx": PLATE_DX, "ringing": rings}, indent=1))
     for r in variants:
         print(f"{r['v']:6g} m/s {r['variant']:36s} stopped {r['stopped_ns']} embedded "
               f"{r['embedded_max']} mixed {r['axis_mixed']} drift {r['energy_drift_percent']}")
+    for r in plate:
+        print(f"plate impact {r['variant']:36s} plateau error by row "
+              + " ".join(f"{e:+.4f}" for e in r["plateau_error"]))
+    for r in rings:
+        print(f"ringing {r['v']:6g} m/s kappa1 {r['kappa1']} stiffness {r['stiffness']}: "
+              f"period {r['period_ns']} ns "
+              f"(contact springs {r['contact_period_ns']:.3f} ns), RMS {r['rms_m_s']:.0f} m/s")
     for r in runs:
         for row in r["rows"]:
             print(f"{r['v']:6g} m/s {row['t_ns']:5.2f} ns  T max {row['T_max_K']:6.0f} K  "

@@ -158,25 +158,121 @@ def axis_section(data):
              f"{len(mixed)} of them plate particles end inside the particle on the axis "
              "all the same: the bodies pass into each other on the axis with other settings "
              "too, where the embed check does not trip; the default is the setting on which "
-             "it trips." + apart_remark(variants)),
+             "it trips." + apart_remark(variants, data.get("plate") or [])),
             "",
         ]
+    lines += plate_section(data)
+    lines += ringing_section(data)
     return lines
 
 
-def apart_remark(variants) -> str:
-    """The settings that keep the bodies apart on the axis at every speed run."""
+def ringing_section(data):
+    """The first rows at the contact ring (bench/axis_stagnation.py --ringing)."""
+    rings = data.get("ringing") or []
+    if not rings:
+        return []
+    lines = [
+        ("The first rows at the contact next to the axis (`--ringing`): the relative axial "
+         "velocity of the particle's lowest row and the plate's top row within 4 spacings "
+         "of the axis, over the first 1.5 ns after contact with a frame every step: its "
+         "period (from the crossings of its running mean over one spring period) against "
+         "that of a particle on the penalty contact's springs, 2 pi d / sqrt(2 s M / rho) "
+         "(d the spacing, s the contact stiffness, M = K + 4 G / 3 of the Al), and its RMS "
+         "about that mean."),
+        "",
+        ("| v (m/s) | kappa1 | contact stiffness | period (ns) | spring period (ns) | "
+         "RMS (m/s) | RMS / v |"),
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in rings:
+        lines.append(f"| {r['v']:g} | {r['kappa1']:g} | {r['stiffness']:g} | "
+                     f"{fmt(r['period_ns'], '.3f')} | {r['contact_period_ns']:.3f} | "
+                     f"{r['rms_m_s']:.0f} | {r['rms_m_s'] / r['v']:.2f} |")
+    base = [r for r in rings if r["kappa1"] == 0.3 and r["stiffness"] == 1.0]
+    def change(kappa1, stiffness, key):
+        """The ratios of key in the runs of kappa1 and stiffness to the base runs."""
+        ratios = [r[key] / b[key] for b in base for r in rings
+                  if r["v"] == b["v"] and r["kappa1"] == kappa1 and r["stiffness"] == stiffness
+                  and r[key] and b[key]]
+        return f"{min(ratios):.2f}-{max(ratios):.2f}"
+    spring_ratio = (min(r["contact_period_ns"] for r in rings)
+                    / max(r["contact_period_ns"] for r in rings))
+    period = sorted(r["period_ns"] for r in base)
+    lines += [
+        "",
+        ("Findings: the two rows oscillate against each other from the contact on, by "
+         + ", ".join(f"{r['rms_m_s']:.0f} m/s RMS at {r['v']:g} m/s" for r in base)
+         + " (" + "-".join(f"{r['rms_m_s'] / r['v']:.2f}" for r in (base[0], base[-1]))
+         + f" of the impact speed), with a period of {period[0]:.2f}-{period[-1]:.2f} ns, "
+         "near that of the springs. A third of the step keeps the period (ratio "
+         + change(0.1, 1.0, "period_ns") + ") and the RMS within "
+         + change(0.1, 1.0, "rms_m_s") + " of it: a mode of the particles, not of the time "
+         "integration. Twice the contact stiffness shortens the period to "
+         + change(0.3, 2.0, "period_ns") + f" of it, against {spring_ratio:.2f} for the springs "
+         "alone. Nothing damps it across the interface (the viscosity acts within a body). "
+         "A lead for the axis, whose column loses its order in the same first nanosecond."),
+        "",
+    ]
+    return lines
+
+
+def plate_section(data):
+    """The elastic plate impact with each setting of the variants: the stress next to the
+    axis."""
+    plate = data.get("plate") or []
+    if not plate:
+        return []
+    rows = len(plate[0]["plateau_error"])
+    lines = [
+        (f"The cost of each setting where the impact's numbers are read, on the axis: the "
+         f"symmetric elastic plate impact (examples/elastic-impact/in.plate_impact, 2 x "
+         f"10 m/s, {data['plate_dx'] * 1e6:g} um), the stress plateau behind the wave on "
+         f"each of the {rows} rows next to the axis against rho c_L v (mean over 0.7-1.3 ns; "
+         "the test suite holds the default to 3 % on the axis row)."),
+        "",
+        "| variant | " + " | ".join(f"row {k + 1} (r = {k + 0.5:g} dx)" for k in range(rows))
+        + " |",
+        "|---|" + "---|" * rows,
+    ]
+    for r in plate:
+        lines.append(f"| {r['variant']} | "
+                     + " | ".join(f"{e:+.3f}" for e in r["plateau_error"]) + " |")
+    worst = max(plate, key=lambda r: abs(r["plateau_error"][0]))
+    within = [r["variant"] for r in plate if max(abs(e) for e in r["plateau_error"]) < 0.03]
+    lines += [
+        "",
+        (f"Findings: {len(within)} of {len(plate)} settings give the plateau within 3 % on "
+         f"every row; {worst['variant']} is {-100 * worst['plateau_error'][0]:.0f} % "
+         f"{'low' if worst['plateau_error'][0] < 0 else 'high'} on the axis row and "
+         f"{100 * abs(worst['plateau_error'][1]):.0f} % off on the next, and right from "
+         "the third row on."),
+        "",
+    ]
+    return lines
+
+
+def apart_remark(variants, plate) -> str:
+    """The settings that keep the bodies apart on the axis at every speed run, and what
+    the elastic plate impact says of their stress on the axis."""
     names = dict.fromkeys(r["variant"] for r in variants)
     apart = [n for n in names if all(r["stopped_ns"] is None and r["axis_mixed"] == 0
                                      and r["embedded_max"] < 0.6
                                      for r in variants if r["variant"] == n)]
     if not apart:
         return " No setting tried keeps them apart at both speeds."
+    axis_row = {r["variant"]: r["plateau_error"][0] for r in plate}
+    wrong = [n for n in apart if abs(axis_row.get(n, 0.0)) > 0.03]
+    verdict = (": but " + ", ".join(f"{n} gives the stress on the axis row "
+                                    f"{100 * abs(axis_row[n]):.0f} % "
+                                    f"{'low' if axis_row[n] < 0 else 'high'}" for n in wrong)
+               + " in the elastic plate impact below, so it trades the stop for a wrong "
+               "stress where the impact's numbers are read") if wrong else (
+        ": a lead for the axis" if plate else ": a lead for the axis, not yet checked "
+        "beyond these runs")
     return (" Only " + ", ".join(apart) + " keeps them apart at both speeds (its embedded "
             "share at most " + ", ".join(f"{r['embedded_max']:.2f}" for r in variants
                                          if r["variant"] in apart)
-            + ", nothing inside at the end): a lead for the axis, not yet checked beyond "
-            "these runs.")
+            + ", nothing inside at the end)" + verdict + ".")
 
 
 def stiffer_remark(runs) -> str:
