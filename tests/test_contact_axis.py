@@ -167,6 +167,38 @@ def test_elastic_bodies_bounce_without_viscosity(tmp_path: Path) -> None:
     assert abs(energy[-1] - energy[0]) < 0.01 * energy[0]
 
 
+@pytest.mark.parametrize("geometry", ["planar", "axisymmetric"])
+def test_damped_contact_heats_by_the_work_of_its_forces(tmp_path: Path, geometry: str) -> None:
+    # the blocks meet at 20 m/s with the contact damped at 0.3 of critical: the damping
+    # forces are pairwise, so the axial momentum stays at round-off of m v (mirror images
+    # included), and the heat they give is the kinetic energy they take, so the energy
+    # changes no more than without damping; without damping no contact heat at all
+    material = "rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9"
+    runs = {}
+    for zeta in (0.0, 0.3):
+        text = BLOCKS.format(pair="", material=material, v=20.0, steps=2000)
+        text = text.replace("axisph planar", f"axisph {geometry}").replace(
+            "velocity top", f"pair_coeff 1 2 contact damping {zeta}\n"
+            "variable pz equal mass(all)*vcm(all,y)\nvelocity top").replace(
+            "f_sph[6] f_sph[13]", "f_sph[6] f_sph[13] f_sph[4] f_sph[10] f_sph[15] v_pz")
+        result = run_text(text, tmp_path, name=f"in.{zeta}")
+        assert result.returncode == 0, result.output[-2000:]
+        runs[zeta] = thermo_tables(result.output)[-1]
+    plain, damped = runs[0.0], runs[0.3]
+    kinetic = damped["f_sph[4]"][0]
+    assert np.all(plain["f_sph[10]"] == 0.0)
+    heat = damped["f_sph[10]"][-1]
+    assert 0.01 * kinetic < heat < 0.2 * kinetic
+    assert np.all(np.diff(damped["f_sph[10]"]) >= 0.0)
+    # the drift (a share of the kinetic energy here)
+    assert abs(damped["f_sph[15]"][-1]) < 0.005
+    assert abs(damped["f_sph[15]"][-1]) < abs(plain["f_sph[15]"][-1]) + 0.002
+    pz = damped["v_pz"]
+    assert np.max(np.abs(pz - pz[0])) < 1e-12 * abs(pz[0])
+    # the damped blocks part slower
+    assert damped["c_vbot"][-1] > plain["c_vbot"][-1]
+
+
 def test_no_heating_before_contact_in_the_impact(tmp_path: Path) -> None:
     # M2 at level 1 to just before the first geometric contact: no particle of either body
     # warmer (or colder) than its start by more than 1 K

@@ -44,6 +44,13 @@ CASES = {
                                 "Unknown pair_coeff axisph contact keyword: glue"),
     "unknown interface rule": (deck(coeffs=COEFFS + "pair_coeff 1 2 contact conductivity mean\n"),
                                "unknown interface conductivity rule mean"),
+    "damping above 0.5": (deck(coeffs=COEFFS + "pair_coeff 1 2 contact damping 0.6\n"),
+                          "damping must be in [0,0.5], got 0.6"),
+    "negative damping": (deck(coeffs=COEFFS + "pair_coeff 1 2 contact damping -0.1\n"),
+                         "damping must be in [0,0.5], got -0.1"),
+    "damping of the stress contact": (
+        deck(coeffs=COEFFS + "pair_coeff 1 2 contact stress damping 0.1\n"),
+        "stiffness, friction and damping need the penalty contact, got stress"),
     "zero hfac": (deck(pair="pair_style axisph hfac 0\n"), "hfac must be > 0"),
     "negative hfac": (deck(pair="pair_style axisph hfac -2\n"), "hfac must be > 0"),
     "unknown heatflux": (deck(pair="pair_style axisph heatflux fast\n"),

@@ -72,14 +72,21 @@ class ContactStress : public ContactForce {
 // as stiff as its material: the contact pressure of an approach delta of two surfaces is
 // M* delta / D. Optional Coulomb friction: a tangential force of at most mu_f times the
 // normal force of a pair against its sliding velocity, no larger than stops the sliding
-// within the step; its work is heat, half to each particle.
+// within the step; its work is heat, half to each particle. Optional damping of the
+// overlap rate: kappa_a psi_a becomes kappa_a psi_a + c_a dpsi_a/dt (not below 0, no
+// adhesion), c_a = 2 zeta sqrt(kappa_a rho0_a) / phi', the share zeta of the critical
+// damping of a particle on its contact layer; particle a dissipates V_a c_a (dpsi_a/dt)^2
+// (of the clamped force, never negative), which is its heat.
 class ContactPenalty : public ContactForce {
  public:
   const char *keyword() const override { return "penalty"; }
   bool gated() const override { return true; }
-  std::vector<const char *> coeff_names() const override { return {"stiffness", "friction"}; }
+  std::vector<const char *> coeff_names() const override
+  {
+    return {"stiffness", "friction", "damping"};
+  }
   int num_input_coeffs() const override { return 0; }
-  std::vector<double> default_coeffs() const override { return {1.0, 0.0}; }
+  std::vector<double> default_coeffs() const override { return {1.0, 0.0, 0.0}; }
 
   // phi_c and phi' of a flat interface for a kernel of smoothing length h and spacing D
   template <class Kernel> void calibrate(const Kernel &kernel, double spacing)
@@ -105,12 +112,21 @@ class ContactPenalty : public ContactForce {
   // squared frequency of a particle of density rho in the contact layer
   double omega2(double m, double rho) const { return 2.0 * scale * m / (rho * d * d); }
   double friction() const { return mu; }
+  double damping() const { return zeta; }
+  // c of a particle of stiffness kappa and reference density rho0
+  double damping_coeff(double kappa, double rho0) const
+  {
+    return 2.0 * zeta * sqrt(kappa * rho0) / fabs(slope);
+  }
+  // the contact step of an undamped layer shrinks by this factor with the damping (the
+  // stability bound of the damped oscillator under the integration of fix axisph)
+  double step_factor() const { return sqrt(1.0 + zeta * zeta) - zeta; }
 
  protected:
   void coeffs_to_local() override;
 
  private:
-  double scale = 1.0, mu = 0.0;
+  double scale = 1.0, mu = 0.0, zeta = 0.0;
   double phic = 0.0, slope = 1.0, d = 1.0;
 };
 

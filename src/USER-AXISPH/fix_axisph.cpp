@@ -98,8 +98,9 @@ enum { V_DT, V_TAU1, V_TAU2, V_KINETIC, V_INTERNAL, V_TOTAL, V_HEAT, V_CONDUCTIO
 
 FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), halo(lmp, this), id_state(nullptr), mat(nullptr),
-    conduction(nullptr), h(0.0), mech(false), nmax_step(0), strain(nullptr), terms(nullptr),
-    fpair(nullptr), wtilde(nullptr), wbody(nullptr), fswitch(nullptr), peratom(nullptr)
+    conduction(nullptr), h(0.0), mech(false), damped(false), nmax_step(0), strain(nullptr),
+    terms(nullptr), fpair(nullptr), fdamp(nullptr), wtilde(nullptr), wbody(nullptr),
+    fswitch(nullptr), peratom(nullptr)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix axisph", error);
 
@@ -273,6 +274,7 @@ FixAxisph::~FixAxisph()
   memory->destroy(strain);
   memory->destroy(terms);
   memory->destroy(fpair);
+  memory->destroy(fdamp);
   memory->destroy(wtilde);
   memory->destroy(wbody);
   memory->destroy(fswitch);
@@ -504,12 +506,14 @@ void FixAxisph::init()
 }
 
 void FixAxisph::attach(const std::vector<Material> *materials, Axisph::Conduction *cond,
-                       double smoothing_length)
+                       double smoothing_length, bool damped_contact)
 {
   mat = materials;
   conduction = cond;
   h = smoothing_length;
   mech = (*mat)[1].mechanical();
+  if (damped_contact && !damped) nmax_step = 0;
+  damped = damped_contact;
 }
 
 /* ----------------------------------------------------------------------
@@ -818,6 +822,7 @@ void FixAxisph::grow_step_arrays()
   memory->grow(strain, nmax_step, NSTRAIN, "axisph:strain");
   memory->grow(terms, nmax_step, NTERMS, "axisph:terms");
   memory->grow(fpair, nmax_step, 2, "axisph:fpair");
+  if (damped) memory->grow(fdamp, nmax_step, 2, "axisph:fdamp");
   memory->grow(wtilde, nmax_step, "axisph:wtilde");
   memory->grow(wbody, nmax_step, "axisph:wbody");
   memory->grow(fswitch, nmax_step, "axisph:switch");
@@ -953,18 +958,20 @@ void FixAxisph::final_integrate()
   const int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const double scale = axisym ? TWO_PI : 1.0;
 
+  const double damping = damping_scale();
   double local[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
     const double *term = terms[i];
-    temp[i] = m.heated(rho[i], temp[i],
-                       dt * (term[T_VISCOUS] + term[T_SLIDING] + term[T_FLOW]) / m.cv);
+    const double sliding = term[T_SLIDING] + (damped ? damping * term[T_DAMPING] : 0.0);
+    temp[i] = m.heated(rho[i], temp[i], dt * (term[T_VISCOUS] + sliding + term[T_FLOW]) / m.cv);
     local[0] += dt * rmass[i] * term[T_VISCOUS];
     qvisc[i] += dt * term[T_VISCOUS];
     qart[i] += dt * term[T_ARTIFICIAL];
-    local[1] += dt * rmass[i] * term[T_SLIDING];
+    local[1] += dt * rmass[i] * sliding;
     if (!(mask[i] & motionbit)) {
       // an atom another fix moves works on the others through the forces of this pair style
       local[2] -= dt * (fpair[i][0] * v[i][0] + fpair[i][1] * v[i][1]);
@@ -979,10 +986,39 @@ void FixAxisph::final_integrate()
   }
   double all[3];
   MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  const double scale = axisym ? TWO_PI : 1.0;
   heat_viscous += scale * all[0];
   heat_sliding += scale * all[1];
   work_other += scale * all[2];
+}
+
+/* ----------------------------------------------------------------------
+   the damping heat of the step: pair axisph gives each particle's
+   dissipation from the velocities before the kick (T_DAMPING, never
+   negative); the work of the damping forces over the kick, with the mean
+   of the velocities before and after it, is what the kinetic energy loses,
+   and its share of the given heat scales each particle's heat, so that the
+   heat is that work exactly (0 if the forces did no negative work)
+------------------------------------------------------------------------- */
+
+double FixAxisph::damping_scale() const
+{
+  if (!damped) return 0.0;
+  const double dt = update->dt;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    local[0] += rmass[i] * terms[i][T_DAMPING];
+    const double kick = (mask[i] & motionbit) ? dt / rmass[i] : 0.0;
+    for (int k = 0; k < 2; k++)
+      local[1] -= fdamp[i][k] * (v[i][k] + 0.5 * kick * f[i][k]);
+  }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (all[0] <= 0.0 || all[1] <= 0.0) return 0.0;
+  return all[1] / all[0];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1250,7 +1286,7 @@ void FixAxisph::grow_arrays(int nmax)
 double FixAxisph::memory_usage()
 {
   return (double) atom->nmax * NPERATOM * sizeof(double) +
-      (double) nmax_step * (NSTRAIN + NTERMS + 5) * sizeof(double);
+      (double) nmax_step * (NSTRAIN + NTERMS + 5 + (damped ? 2 : 0)) * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------

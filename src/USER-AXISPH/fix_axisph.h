@@ -81,10 +81,12 @@ class FixAxisph : public Fix {
   // viscosity switch (also ghosts)
   enum { E_ZZ, E_RR, E_TT, E_ZR, E_SPIN, NSTRAIN };
   enum { T_VISCOUS, T_SLIDING, T_CONTACT_ENERGY, T_CONTACT_STIFFNESS, T_SIGNAL, T_ERODED,
-         T_ARTIFICIAL, T_FLOW, NTERMS };
+         T_ARTIFICIAL, T_FLOW, T_DAMPING, NTERMS };
   double **strain_rate() const { return strain; }
   double **step_terms() const { return terms; }
   double **pair_force() const { return fpair; }
+  // the damping part of the contact forces of pair axisph (owned atoms)
+  double **damping_force() const { return fdamp; }
   double *shepard_sum() const { return wtilde; }
   double *body_shepard_sum() const { return wbody; }
   double *viscosity_switch() const { return fswitch; }
@@ -96,7 +98,7 @@ class FixAxisph : public Fix {
   // the materials (index: atom type), the conduction operator (nullptr without
   // conduction) and the smoothing length of pair axisph, set by its init_style
   void attach(const std::vector<Axisph::Material> *materials, Axisph::Conduction *conduction,
-              double h);
+              double h, bool damped);
   const std::vector<Axisph::Material> *materials() const { return mat; }
   double smoothing_length() const { return h; }
   double acoustic_factor() const { return kappa1; }
@@ -132,9 +134,10 @@ class FixAxisph : public Fix {
   Axisph::Conduction *conduction;    // nullptr without conduction
   double h;                          // smoothing length
   bool mech;                         // the materials have stresses and move
+  bool damped;                       // some contact is damped (T_DAMPING, fdamp)
 
   int nmax_step;
-  double **strain, **terms, **fpair, *wtilde, *wbody, *fswitch;
+  double **strain, **terms, **fpair, **fdamp, *wtilde, *wbody, *fswitch;
   double **peratom;    // per-atom output (P_*)
 
   double tau1, tau2;
@@ -181,6 +184,7 @@ class FixAxisph : public Fix {
   double current_time() const;
   void update_timestep();
   void check_dump_intervals();
+  double damping_scale() const;
   void check_conduction_step();
   void fill_peratom();
   void start_state();

@@ -83,7 +83,7 @@ enum { SH_LRR, SH_LZZ, SH_LRZ, SH_URR, SH_UZZ, SH_URZ, SH_WTILDE, SH_SPREAD, SH_
 // (viscous heat, heat of the artificial conductivity, work of the artificial stress) and
 // the contact forces, energy and stiffness (momentum)
 enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_FLOW, SUM_ART,
-       SUM_SLIDE, SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, NSUM };
+       SUM_SLIDE, SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, SUM_DAMP, NSUM };
 // columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
 // form), the gradient corrections L and U, sound speed, density, area, radius, viscosity
 // switch, Shepard sum W of the own body, pressure and temperature
@@ -341,7 +341,7 @@ void PairAxisph::coeff(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    pair_coeff I J contact [penalty|stress] [stiffness s] [friction mu]
-                          [conductivity harmonic|linear]
+                          [damping zeta] [conductivity harmonic|linear]
    pair_coeff I J same
 ------------------------------------------------------------------------- */
 
@@ -350,7 +350,7 @@ void PairAxisph::parse_contact(int narg, char **arg, int ilo, int ihi, int jlo, 
 {
   const std::string first = arg[2];
   std::string rule = default_rule, force_model = default_force;
-  double stiffness = 1.0, friction = 0.0;
+  double stiffness = 1.0, friction = 0.0, damping = 0.0;
   bool penalty_options = false;
   int iarg = 3;
   auto value = [&](const char *what) {
@@ -377,6 +377,10 @@ void PairAxisph::parse_contact(int narg, char **arg, int ilo, int ihi, int jlo, 
       friction = value("friction");
       penalty_options = true;
       iarg += 2;
+    } else if (is_contact && key == "damping") {
+      damping = value("damping");
+      penalty_options = true;
+      iarg += 2;
     } else {
       error->all(FLERR, "Unknown {} {} keyword: {}", COEFF, first, key);
     }
@@ -384,13 +388,13 @@ void PairAxisph::parse_contact(int narg, char **arg, int ilo, int ihi, int jlo, 
   std::shared_ptr<ContactForce> force = create<ContactForce>(Slot::CONTACT_FORCE, force_model);
   if (auto *penalty = dynamic_cast<ContactPenalty *>(force.get())) {
     try {
-      penalty->set_coeffs({stiffness, friction});
+      penalty->set_coeffs({stiffness, friction, damping});
     } catch (CoeffError &e) {
       error->all(FLERR, "{}: {}", COEFF, e.what());
     }
   } else if (penalty_options) {
-    error->all(FLERR, "{}: stiffness and friction need the penalty contact, got {}", COEFF,
-               force_model);
+    error->all(FLERR, "{}: stiffness, friction and damping need the penalty contact, got {}",
+               COEFF, force_model);
   }
   for (int i = ilo; i <= ihi; i++)
     for (int j = std::max(jlo, i); j <= jhi; j++) {
@@ -535,7 +539,7 @@ void PairAxisph::init_style()
 
   spacing = fix->spacing();
   setup_pairs_of_types();
-  fix->attach(&mat, conduction.get(), kernel.h);
+  fix->attach(&mat, conduction.get(), kernel.h, any_damping != 0);
   nmax = 0;
   destroy_work_arrays();
 
@@ -591,6 +595,8 @@ void PairAxisph::setup_pairs_of_types()
       flow_coeff[i][j] = alpha_u * 2.0 * mat[i].cv * mat[j].cv / (mat[i].cv + mat[j].cv);
   // the stiffness kappa of each type in penalty contact, and the overlap threshold
   kappa.assign(n + 1, 0.0);
+  damping.assign(n + 1, -1.0);
+  any_damping = 0;
   for (int i = 1; i <= n; i++)
     for (int j = 1; j <= n; j++) {
       if (!penalty[i][j]) continue;
@@ -599,8 +605,15 @@ void PairAxisph::setup_pairs_of_types()
         error->all(FLERR, "Pair style axisph: the penalty contacts of type {} have different "
                    "stiffness factors; give them one", i);
       kappa[i] = k;
+      const double c = penalty[i][j]->damping_coeff(k, mat[i].rho0);
+      if (damping[i] >= 0.0 && damping[i] != c)
+        error->all(FLERR, "Pair style axisph: the penalty contacts of type {} have different "
+                   "damping; give them one", i);
+      damping[i] = c;
+      if (c > 0.0) any_damping = 1;
       touch_threshold = penalty[i][j]->threshold();
     }
+  for (double &c : damping) c = std::max(c, 0.0);
   conduction.reset();
   if (!heat_flag) return;
   conduction = std::make_unique<Conduction>(lmp);
@@ -1740,16 +1753,31 @@ void PairAxisph::penalty_pass()
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
 
-  // kappa V psi of owned and ghost atoms; the energy and frequency of the owned ones
+  // kappa V psi of owned and ghost atoms (plus V c dpsi/dt with damping, not below 0); the
+  // energy, frequency and damping heat of the owned ones
   const double area = spacing * spacing;
+  if (any_damping) {
+    overlap_rates();
+    damped.assign(nall, 0.0);
+    damp_force.assign(2 * nall, 0.0);
+  }
   for (int i = 0; i < nall; i++) {
     const double psi = std::max(shep[i][SH_PHI] - touch_threshold, 0.0);
-    overlap[i] = kappa[type[i]] * rmass[i] / mat[type[i]].rho0 * psi;
+    const double ref = rmass[i] / mat[type[i]].rho0;
+    overlap[i] = kappa[type[i]] * ref * psi;
+    if (any_damping) {
+      damped[i] = (psi > 0.0) ? std::max(ref * damping[type[i]] * psi_rate[i], -overlap[i]) : 0.0;
+      overlap[i] += damped[i];
+    }
     if (i >= nlocal || psi == 0.0) continue;
-    msum[i][SUM_EPOT] += 0.5 * overlap[i] * psi;
+    msum[i][SUM_EPOT] += 0.5 * kappa[type[i]] * ref * psi * psi;
+    if (any_damping) msum[i][SUM_DAMP] += damped[i] * psi_rate[i] / vol[i];
     const ContactPenalty *model = nullptr;
     for (int t = 1; t <= atom->ntypes && !model; t++) model = penalty[type[i]][t];
-    if (model) msum[i][SUM_STIFF] += model->omega2(mat[type[i]].modulus(), rho[i]);
+    if (model) {
+      const double factor = model->step_factor();
+      msum[i][SUM_STIFF] += model->omega2(mat[type[i]].modulus(), rho[i]) / (factor * factor);
+    }
   }
 
   for (const ContactPair &c : contact_pairs) {
@@ -1781,22 +1809,72 @@ void PairAxisph::penalty_pass()
     si[SUM_PFZ] += fz;
     si[SUM_FRICTION] += 0.5 * heat / vol[i];
     // the image of j seen by i and of i seen by j: phi depends on r_i + r_j and z_i - z_j
-    double ir = 0.0, iz = 0.0;
+    double image_fdr = 0.0, ir = 0.0, iz = 0.0;
     if (axisym) {
       const MirrorImage image(x[i][0], x[j][0], dz);
       if (image.rsq < kernel.cutsq) {
-        const double fm = -area * weight * kernel.dwdr_over_r(sqrt(image.rsq));
+        image_fdr = kernel.dwdr_over_r(sqrt(image.rsq));
+        const double fm = -area * weight * image_fdr;
         ir = fm * image.dr;
         iz = fm * dz;
       }
     }
     si[SUM_PFR] += ir;
     si[SUM_PFZ] += iz;
-    if (!(newton_pair || j < nlocal)) continue;
+    const bool to_j = newton_pair || j < nlocal;
+    if (any_damping) {
+      // the damping part of the same forces, for the heat of fix axisph
+      const double dw = damped[i] + damped[j];
+      const double dn = -area * dw * geometry[c.pair], dm = -area * dw * image_fdr;
+      const double dfr = dn * dr, dfz = dn * dz, dir = dm * (x[i][0] + x[j][0]), diz = dm * dz;
+      double *di = &damp_force[2 * i], *dj = &damp_force[2 * j];
+      di[0] += dfr + dir;
+      di[1] += dfz + diz;
+      if (to_j) {
+        dj[0] += dir - dfr;
+        dj[1] -= dfz + diz;
+      }
+    }
+    if (!to_j) continue;
     sj[SUM_PFR] += ir - fr;
     sj[SUM_PFZ] -= fz + iz;
     sj[SUM_FRICTION] += 0.5 * heat / vol[j];
   }
+  if (any_damping && newton_pair) halo.reverse(damp_force.data(), 2);
+}
+
+/* ----------------------------------------------------------------------
+   the rate dpsi/dt = dphi/dt of each particle's overlap with the other
+   bodies, phi = D^2 sum_b w_ab over the pairs of different bodies and their
+   mirror images, for owned and ghost atoms
+------------------------------------------------------------------------- */
+
+void PairAxisph::overlap_rates()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const double area = spacing * spacing;
+  psi_rate.assign(nall, 0.0);
+  for (const ContactPair &c : contact_pairs) {
+    const int i = c.i, j = c.j;
+    if (!penalty[atom->type[i]][atom->type[j]]) continue;
+    const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
+    const double dvz = v[i][1] - v[j][1];
+    // d w_ij / dt = (dw/dr / r) r_ij . v_ij, and that of the image of j (r_i + r_j)
+    double rate = geometry[c.pair] * (dr * (v[i][0] - v[j][0]) + dz * dvz);
+    if (axisym) {
+      const MirrorImage image(x[i][0], x[j][0], dz);
+      if (image.rsq < kernel.cutsq)
+        rate += kernel.dwdr_over_r(sqrt(image.rsq)) *
+            (image.dr * (v[i][0] + v[j][0]) + dz * dvz);
+    }
+    psi_rate[i] += area * rate;
+    if (newton_pair || j < nlocal) psi_rate[j] += area * rate;
+  }
+  if (newton_pair) halo.reverse(psi_rate.data());
+  halo.forward(psi_rate.data());
 }
 
 /* ----------------------------------------------------------------------
@@ -1965,6 +2043,11 @@ void PairAxisph::finish_forces()
     term[FixAxisph::T_SLIDING] = (sum[SUM_SLIDE] + sum[SUM_FRICTION]) * rr;
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
+    term[FixAxisph::T_DAMPING] = any_damping ? sum[SUM_DAMP] * rr : 0.0;
+    if (any_damping) {
+      fix->damping_force()[i][0] = damp_force[2 * i];
+      fix->damping_force()[i][1] = damp_force[2 * i + 1];
+    }
 
     const double az = sum[SUM_FZ] * rr;
     double ar = sum[SUM_FR] * rr;
@@ -1982,7 +2065,8 @@ void PairAxisph::finish_forces()
 double PairAxisph::memory_usage()
 {
   const double per_atom = 1.0 + NWORK + NSHEP + (mech_flag ? 1.0 + 3.0 + NPD : 0.0);
-  return (per_atom * nmax + (double) (geometry.capacity() + art_factor.capacity())) *
-      sizeof(double) +
+  const double damping_arrays = psi_rate.capacity() + damped.capacity() + damp_force.capacity();
+  return (per_atom * nmax + (double) (geometry.capacity() + art_factor.capacity()) +
+          damping_arrays) * sizeof(double) +
       (double) contact_pairs.capacity() * sizeof(ContactPair) + packed.memory_usage();
 }

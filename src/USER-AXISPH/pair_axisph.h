@@ -77,6 +77,7 @@ class PairAxisph : public Pair {
   std::vector<std::vector<std::shared_ptr<Axisph::ContactForce>>> contact_force;
   std::vector<std::vector<const Axisph::ContactPenalty *>> penalty;    // or nullptr
   std::vector<double> kappa;    // penalty stiffness of each type
+  std::vector<double> damping;  // penalty damping coefficient c of each type
   // alpha_u times the harmonic mean of the specific heats of two types (artificial conductivity)
   std::vector<std::vector<double>> flow_coeff;
   double touch_threshold;       // share phi_c of other bodies in the kernel sum of contact
@@ -86,6 +87,7 @@ class PairAxisph : public Pair {
   int heat_flag;           // 1 if any material conducts heat
   int mech_flag;           // 1 if the materials have an equation of state: stresses and motion
   int any_contact;         // 1 if some pair of types is in contact (two or more bodies)
+  int any_damping;         // 1 if some penalty contact is damped
   int kernel_contact;      // 1 if some contact acts through the kernel sums
   int gated;               // 1 if some bodies interact only where they touch
   int static_positions;    // 1 if nothing moves atoms: kernel sums are kept between steps
@@ -99,7 +101,7 @@ class PairAxisph : public Pair {
   int nmax;
   double *vol;        // particle area S = m / (rho r) in the (r, z) plane
   double *spread;     // kernel sum of the own body's particles that touch another body
-  double *overlap;    // kappa r psi of the penalty contact
+  double *overlap;    // kappa V psi of the penalty contact (plus its damping part)
   double **wacc;      // the sums of kernel_sums (ACC_*)
   double **shep;      // what ghosts need of them: gradient corrections L, W~ (SH_*)
   double **msum;      // raw sums of the mechanics passes (SUM_*), in the rows of wacc
@@ -116,6 +118,9 @@ class PairAxisph : public Pair {
     bigint pair;
   };
   std::vector<ContactPair> contact_pairs;
+  std::vector<double> psi_rate;    // d psi / dt of the damped penalty contact
+  std::vector<double> damped;      // its damping part V c dpsi/dt of kappa V psi
+  std::vector<double> damp_force;  // the damping part of the contact force (r, z)
 
   void allocate();
   void grow_work_arrays();
@@ -144,6 +149,7 @@ class PairAxisph : public Pair {
   void conduction_rates();
   void momentum();
   void penalty_pass();
+  void overlap_rates();
 
   // the arrays and settings of a pass over the pairs
   struct PassData {
