@@ -53,6 +53,8 @@ def early_peak(level: int, nprocs: int, out: Path, **variables):
 # the contact variants of the first 3 ns at level 1: (label, in.impact variables)
 CONTACT_VARIANTS = [("penalty, stiffness 0.5", {"cstiff": 0.5}),
                     ("penalty, stiffness 2", {"cstiff": 2.0}),
+                    ("penalty, damping 0.1", {"cdamp": 0.1}),
+                    ("penalty, damping 0.3", {"cdamp": 0.3}),
                     ("the paper's contact (contact stress)", {"contact": "stress"})]
 
 
@@ -166,12 +168,13 @@ def overshoot(results: list, match: float, contact: list) -> str:
             f"{max(ratios):.2f} times the 1d value, and it does not approach it as h falls: "
             "the first particle rows at the interface ring after the step of the contact. "
             "The penalty contact (the default of pair_coeff I J contact) is a spring between "
-            "the touching rows without damping, and the viscosity acts inside each body only; "
-            "the overshoot of a step-loaded spring does not depend on its stiffness. At level "
-            "1 the peak is "
+            "the touching rows, undamped by default, and the viscosity acts inside each body "
+            "only; the overshoot of a step-loaded undamped spring does not depend on its "
+            "stiffness. At level 1 the peak is "
             + "; ".join(f"{r['peak'] / 1e9:.2f} GPa ({r['peak'] / match:.2f} of the 1d "
                         f"value) with {r['label']}" for r in contact)
-            + " (the same 3 ns runs, `-var cstiff S` or `-var contact stress` of in.impact). "
+            + " (the same 3 ns runs, `-var cstiff S`, `-var cdamp ZETA` or `-var contact "
+            "stress` of in.impact). "
             "The axial stress at the interface that the M2 results page reports is a mean "
             "over 8-12 ns.")
 
