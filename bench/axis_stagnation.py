@@ -1,7 +1,7 @@
 """The particle's axis column at the centre of the impact, at 550, 1000 and 1500 m/s.
 
     python bench/axis_stagnation.py [--speeds 550 1000 1500] [--tend 5e-9] [--level 2]
-                                    [--variants] [--ringing]
+                                    [--variants] [--ringing] [--damping ZETA]
 
 Runs examples/stability-map/in.map (Al on Ti, the map's defaults) at each speed to --tend
 after contact, or to its stop, with a dump every 0.5 ns, and follows the Al particles of
@@ -16,10 +16,12 @@ end, and runs the symmetric elastic plate impact (examples/elastic-impact/in.pla
 2 x 10 m/s, 0.25 um) with each setting: the stress plateau behind the wave on the three
 rows next to the axis against rho c_L v, the cost of each setting where the impact's
 numbers are read. --ringing also follows the relative axial velocity of the two first rows
-at the contact next to the axis over the first 1.5 ns of each speed, with a dump every
-5 ps, at kappa1 = 0.3 and 0.1 and with contact stiffness 2: its period against that of
+at the contact next to the axis over the first 1.5 ns of each speed, with a frame every
+step, at kappa1 = 0.3 and 0.1 and with contact stiffness 2: its period against that of
 the penalty contact's springs, 2 pi d / sqrt(2 s M / rho) (d the spacing, s the stiffness,
-M = K + 4 G / 3 of the particle's Al), and its RMS about its running mean.
+M = K + 4 G / 3 of the particle's Al), and its RMS about its running mean. --damping ZETA
+runs the axis column, the variants and the ringing once more with the contact damped at
+ZETA of critical (pair_coeff 1 2 contact ... damping ZETA).
 Writes docs/data/axis_stagnation.json for bench/stability_report.py.
 """
 
@@ -85,23 +87,42 @@ def stop_of(output: str) -> tuple[str, float | None]:
     return error, 1e9 * float(stop.group(1)) if stop else None
 
 
-def run(speed: float, tend: float, level: int) -> dict:
+# the contact line of in.map, which the damped contact extends
+CONTACT_LINE = "pair_coeff  1 2 contact stiffness ${cstiff}"
+DAMPED = "contact damping {:g}"
+
+
+def damped_deck(text: str, zeta: float) -> str:
+    """in.map with its contact damped at zeta of critical."""
+    assert CONTACT_LINE + "\n" in text, "in.map's contact line changed"
+    return text.replace(CONTACT_LINE + "\n", f"{CONTACT_LINE} damping {zeta:g}\n")
+
+
+def run(speed: float, tend: float, level: int, damping: float = 0.0) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        result = run_lammps(DECK, nprocs=1, cwd=Path(tmp),
+        deck = Path(tmp) / "in.map"
+        deck.write_text(damped_deck(DECK.read_text(), damping) if damping else
+                        DECK.read_text())
+        result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": tend, "tdump": 0.5e-9,
                                        "level": level})
         error, stopped = stop_of(result.output)
-        return {"v": speed, "stopped_ns": stopped, "error": error,
+        return {"v": speed, "damping": damping, "stopped_ns": stopped, "error": error,
                 "rows": column_rows(Path(tmp) / "map.dump")}
 
 
 def variant(name: str, speed: float, level: int) -> dict:
-    """in.map at ``speed`` to 40 ns with the pair style of VARIANTS[name]."""
+    """in.map at ``speed`` to 40 ns with the pair style of VARIANTS[name], or with the
+    contact damped (a name of DAMPED)."""
     text = DECK.read_text()
     assert PAIR_STYLE + "\n" in text, "in.map's pair style changed"
+    if name in VARIANTS:
+        text = text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n")
+    else:
+        text = damped_deck(text, float(name.split()[-1]))
     with tempfile.TemporaryDirectory() as tmp:
         deck = Path(tmp) / "in.map"
-        deck.write_text(text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n"))
+        deck.write_text(text)
         result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": 40e-9, "level": level})
         _, stopped = stop_of(result.output)
@@ -158,7 +179,8 @@ def every_step(deck: str) -> str:
     return deck.replace(line, "")
 
 
-def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0) -> dict:
+def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0,
+            damping: float = 0.0) -> dict:
     """The relative axial velocity of the first Al and Ti rows next to the axis after
     contact: its period (twice the mean time between crossings of its running mean over
     one contact period) and its RMS about that mean."""
@@ -166,7 +188,8 @@ def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0) -> 
         # a frame every step: LAMMPS writes a dump every/time irregularly, and then not at
         # all, once its interval is shorter than the step
         deck = Path(tmp) / "in.map"
-        deck.write_text(every_step(DECK.read_text()))
+        text = every_step(DECK.read_text())
+        deck.write_text(damped_deck(text, damping) if damping else text)
         result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": RING_TIME, "kappa1": kappa1,
                                        "level": level, "cstiff": stiffness})
@@ -190,7 +213,7 @@ def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0) -> 
     core = kept & (np.arange(len(t)) >= width) & (np.arange(len(t)) < len(t) - width)
     dev = (rel - mean)[core]
     crossings = t[core][np.nonzero(np.diff(np.sign(dev)) != 0)[0]]
-    return {"v": speed, "kappa1": kappa1, "stiffness": stiffness,
+    return {"v": speed, "kappa1": kappa1, "stiffness": stiffness, "damping": damping,
             "rows": [int(rows[AL].size), int(rows[2].size)],
             "period_ns": 2e9 * float(np.mean(np.diff(crossings))) if crossings.size > 2
             else None,
@@ -205,17 +228,24 @@ def main() -> None:
     parser.add_argument("--level", type=int, default=2)
     parser.add_argument("--variants", action="store_true")
     parser.add_argument("--ringing", action="store_true")
+    parser.add_argument("--damping", type=float, default=0.0)
     args = parser.parse_args()
-    runs = [run(v, args.tend, args.level) for v in args.speeds]
-    variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in VARIANTS
+    dampings = [0.0] + ([args.damping] if args.damping else [])
+    runs = [run(v, args.tend, args.level, z) for z in dampings for v in args.speeds]
+    names = list(VARIANTS) + ([DAMPED.format(args.damping)] if args.damping else [])
+    variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in names
                 ] if args.variants else []
+    # the damping acts between bodies; the two halves of the plate impact are one body
     plate = [plate_rows(name) for name in VARIANTS] if args.variants else []
-    rings = [ringing(v, k, args.level, c) for v in args.speeds
-             for k, c in ((0.3, 1.0), (0.1, 1.0), (0.3, 2.0))] if args.ringing else []
+    settings = [(0.3, 1.0, 0.0), (0.1, 1.0, 0.0), (0.3, 2.0, 0.0)]
+    settings += [(0.3, 1.0, args.damping)] if args.damping else []
+    rings = [ringing(v, k, args.level, c, z) for v in args.speeds
+             for k, c, z in settings] if args.ringing else []
     command = ("python bench/axis_stagnation.py --speeds "
                + " ".join(f"{v:g}" for v in args.speeds) + f" --tend {args.tend:g} "
                f"--level {args.level}" + (" --variants" if args.variants else "")
-               + (" --ringing" if args.ringing else ""))
+               + (" --ringing" if args.ringing else "")
+               + (f" --damping {args.damping:g}" if args.damping else ""))
     out = DATA / "axis_stagnation.json"
     out.write_text(json.dumps({"command": command, "level": args.level, "runs": runs,
                                "variants": variants, "plate": plate,

@@ -92,9 +92,9 @@ def axis_section(data):
          "lowest Al particle there), frame by frame every 0.5 ns. The particle starts at "
          "473 K; the paper's Al melts at 903 K."),
         "",
-        ("| v (m/s) | stopped (ns) | T median (K) | T max (K) | spread of v_z (m/s) | "
-         "fastest inward v_r (m/s) | smallest r (um) |"),
-        "|---|---|---|---|---|---|---|",
+        ("| v (m/s) | contact damping | stopped (ns) | T median (K) | T max (K) | "
+         "spread of v_z (m/s) | fastest inward v_r (m/s) | smallest r (um) |"),
+        "|---|---|---|---|---|---|---|---|",
     ]
     def span(rows, key):
         values = [row[key] for row in rows]
@@ -103,12 +103,14 @@ def axis_section(data):
     for r in data["runs"]:
         rows = r["rows"]
         lines.append(
-            f"| {r['v']:g} | {fmt(r['stopped_ns'], '.2f')} | {span(rows, 'T_median_K')} | "
+            f"| {r['v']:g} | {r.get('damping', 0.0):g} | {fmt(r['stopped_ns'], '.2f')} | "
+            f"{span(rows, 'T_median_K')} | "
             f"{span(rows, 'T_max_K')} | {span(rows, 'vz_spread_m_s')} | "
             f"{min(row['vr_min_m_s'] for row in rows):.0f} | "
             f"{min(row['r_min_um'] for row in rows):.3f} |")
-    slow = min(data["runs"], key=lambda r: r["v"])
-    fast = [r for r in data["runs"] if r["stopped_ns"] is not None]
+    plain = [r for r in data["runs"] if not r.get("damping")]
+    slow = min(plain, key=lambda r: r["v"])
+    fast = [r for r in plain if r["stopped_ns"] is not None]
     lines += [
         "",
         (f"Findings: at {slow['v']:g} m/s the column stays below "
@@ -180,20 +182,23 @@ def ringing_section(data):
          "(d the spacing, s the contact stiffness, M = K + 4 G / 3 of the Al), and its RMS "
          "about that mean."),
         "",
-        ("| v (m/s) | kappa1 | contact stiffness | period (ns) | spring period (ns) | "
-         "RMS (m/s) | RMS / v |"),
-        "|---|---|---|---|---|---|---|",
+        ("| v (m/s) | kappa1 | contact stiffness | contact damping | period (ns) | "
+         "spring period (ns) | RMS (m/s) | RMS / v |"),
+        "|---|---|---|---|---|---|---|---|",
     ]
     for r in rings:
         lines.append(f"| {r['v']:g} | {r['kappa1']:g} | {r['stiffness']:g} | "
+                     f"{r.get('damping', 0.0):g} | "
                      f"{fmt(r['period_ns'], '.3f')} | {r['contact_period_ns']:.3f} | "
                      f"{r['rms_m_s']:.0f} | {r['rms_m_s'] / r['v']:.2f} |")
-    base = [r for r in rings if r["kappa1"] == 0.3 and r["stiffness"] == 1.0]
-    def change(kappa1, stiffness, key):
-        """The ratios of key in the runs of kappa1 and stiffness to the base runs."""
+    base = [r for r in rings if r["kappa1"] == 0.3 and r["stiffness"] == 1.0
+            and not r.get("damping")]
+    def change(kappa1, stiffness, key, damping=0.0):
+        """The ratios of key in the runs of kappa1, stiffness and damping to the base
+        runs."""
         ratios = [r[key] / b[key] for b in base for r in rings
                   if r["v"] == b["v"] and r["kappa1"] == kappa1 and r["stiffness"] == stiffness
-                  and r[key] and b[key]]
+                  and r.get("damping", 0.0) == damping and r[key] and b[key]]
         return f"{min(ratios):.2f}-{max(ratios):.2f}"
     spring_ratio = (min(r["contact_period_ns"] for r in rings)
                     / max(r["contact_period_ns"] for r in rings))
@@ -209,11 +214,21 @@ def ringing_section(data):
          + change(0.1, 1.0, "rms_m_s") + " of it: a mode of the particles, not of the time "
          "integration. Twice the contact stiffness shortens the period to "
          + change(0.3, 2.0, "period_ns") + f" of it, against {spring_ratio:.2f} for the springs "
-         "alone. Nothing damps it across the interface (the viscosity acts within a body). "
-         "A lead for the axis, whose column loses its order in the same first nanosecond."),
+         "alone. The viscosity, which acts within a body, does not damp it"
+         + damped_remark(rings, change) + "."),
         "",
     ]
     return lines
+
+
+def damped_remark(rings, change) -> str:
+    """What the damped contact does to the ringing, if it was run."""
+    zetas = sorted({r["damping"] for r in rings if r.get("damping")})
+    if not zetas:
+        return "; nothing else does across the interface"
+    return "; the contact's damping does: " + ", ".join(
+        f"at {z:g} of critical the RMS falls to {change(0.3, 1.0, 'rms_m_s', z)} of it"
+        for z in zetas)
 
 
 def plate_section(data):
