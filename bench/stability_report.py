@@ -128,8 +128,7 @@ def axis_section(data):
          + " The Al at the centre of the impact, near its melting point and with little "
          "strength left, loses its lattice order next to the axis from the first nanosecond: "
          "its rings converge on the axis and pass into the Ti there (the stop of the map). "
-         "A stiffer contact (above) holds the bodies apart longer; nothing built yet treats "
-         "the disorder itself."),
+         "A stiffer contact (above) holds the bodies apart longer." + damped_column(data)),
         "",
     ]
     variants = data.get("variants") or []
@@ -219,6 +218,25 @@ def ringing_section(data):
         "",
     ]
     return lines
+
+
+def damped_column(data) -> str:
+    """The axis column with the contact damped (--damping), against the undamped runs."""
+    damped = [r for r in data["runs"] if r.get("damping")]
+    if not damped:
+        return " Nothing built yet treats the disorder itself."
+    fast = [r for r in damped if r["v"] > min(x["v"] for x in damped)]
+    stops = [r for r in fast if r["stopped_ns"] is not None]
+    return (f" With the contact damped at {damped[0]['damping']:g} of critical (`--damping`) "
+            + ("the faster runs do not stop within 5 ns" if not stops
+               else "the faster runs still stop")
+            + ", but the column keeps its disorder: "
+            + "; ".join(f"at {r['v']:g} m/s its axial velocities scatter by up to "
+                        f"{max(row['vz_spread_m_s'] for row in r['rows']):.0f} m/s, its "
+                        f"median temperature is {min(row['T_median_K'] for row in r['rows']):.0f}"
+                        f"-{max(row['T_median_K'] for row in r['rows']):.0f} K" for r in fast)
+            + ". The damping calms the first rows at the contact (below), not the column "
+            "above them; nothing built yet treats that disorder.")
 
 
 def damped_remark(rings, change) -> str:
