@@ -62,6 +62,19 @@ def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None
     assert (tmp_path / "stiff" / "in.scene").read_text() == stiff
     with pytest.raises(ValueError, match="stiffness"):
         Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, contact_stiffness=0.0)
+    damped = Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9,
+                   contact_damping=0.1).deck()
+    assert "pair_coeff  1 2 contact stiffness 1.0 damping 0.1\n" in damped
+    assert main(["impact", "--particle", "Cu", "--substrate", "6061", "--diameter", "10e-6",
+                 "--velocity", "600", "--dx", "1e-6", "--time", "4e-9",
+                 "--plate-thickness", "5e-6", "--contact-damping", "0.1",
+                 "--out", str(tmp_path / "damped"), "--deck-only"]) == 0
+    assert (tmp_path / "damped" / "in.scene").read_text() == damped
+    for bad in (-0.1, 0.6, float("nan")):
+        with pytest.raises(ValueError, match="damping"):
+            Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, contact_damping=bad)
+    with pytest.raises(ValueError, match="wall"):
+        Scene(CU_ON_AL.particle, Wall(), dx=1e-6, time=4e-9, contact_damping=0.1)
 
 
 def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:
@@ -88,6 +101,8 @@ def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:
     (["--dx", "1e-6", "--substrate-temperature", "inf"], "plate temperature must be > 0"),
     (["--dx", "1e-6", "--velocity", "nan"], "diameter, velocity and temperature must be > 0"),
     (["--dx", "1e-6", "--np", "0"], "--np must be at least 1, got 0"),
+    (["--dx", "1e-6", "--contact-damping", "0.6"],
+     "the contact damping must be in [0, 0.5], got 0.6"),
 ])
 def test_bad_scene_input_is_named(tmp_path: Path, capsys, flags: list[str],
                                   message: str) -> None:

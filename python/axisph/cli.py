@@ -63,6 +63,10 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
                    help="scale of the penalty contact's stiffness (default 1; above about "
                         "1000 m/s the default can let the bodies pass through each other on "
                         "the axis: docs/stability.md)")
+    p.add_argument("--contact-damping", type=float, default=0.0,
+                   help="share of critical damping of the penalty contact between the bodies "
+                        "(0 to 0.5, default 0; 0.1 takes the ringing of the first rows at the "
+                        "contact to a tenth: docs/stability.md)")
     p.add_argument("--pair-style", default="", help="extra pair_style axisph keywords")
     p.add_argument("--fix", default="", help="extra fix axisph keywords")
     p.add_argument("--np", type=int, default=1, help="MPI ranks")
@@ -86,7 +90,8 @@ def scene_of(args: argparse.Namespace) -> Scene:
     return Scene(particle, target, dx, args.time, conduction=not args.no_conduction,
                  dump_every=args.dump_every, pair_style=args.pair_style,
                  fix_keywords=args.fix, tension=args.tension, pmin=args.pmin,
-                 outside=args.outside, contact_stiffness=args.contact_stiffness)
+                 outside=args.outside, contact_stiffness=args.contact_stiffness,
+                 contact_damping=args.contact_damping)
 
 
 def _impact(args: argparse.Namespace) -> int:

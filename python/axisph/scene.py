@@ -143,6 +143,9 @@ class Scene:
     ``contact_stiffness``: the scale of the penalty contact's stiffness (``pair_coeff 1 2
     contact stiffness``); above about 1000 m/s the default 1 can let the bodies pass through
     each other on the axis (docs/stability.md); 2 keeps Al and Ti apart at 1000 m/s.
+    ``contact_damping``: the share of critical damping of the penalty contact between the
+    two bodies (``pair_coeff 1 2 contact damping``, 0 to 0.5, default 0; a rigid wall is
+    not damped): 0.1 takes the ringing of the first rows at the contact to a tenth.
     """
 
     particle: Particle
@@ -158,6 +161,7 @@ class Scene:
     voids: float = VOIDS
     outside: str = "remove"
     contact_stiffness: float = 1.0
+    contact_damping: float = 0.0
 
     def __post_init__(self) -> None:
         if not (self.dx > 0.0 and math.isfinite(self.dx)):
@@ -174,6 +178,12 @@ class Scene:
             raise ValueError(f"the dump interval must be > 0, got {self.dump_every!r}")
         if not (self.contact_stiffness > 0.0 and math.isfinite(self.contact_stiffness)):
             raise ValueError(f"the contact stiffness must be > 0, got {self.contact_stiffness!r}")
+        if not 0.0 <= self.contact_damping <= 0.5:
+            raise ValueError(f"the contact damping must be in [0, 0.5], got "
+                             f"{self.contact_damping!r}")
+        if self.contact_damping and isinstance(self.target, Wall):
+            raise ValueError("the contact damping acts between two bodies; a rigid wall is "
+                             "not damped")
         if self.tension not in ("cutoff", "none"):
             raise ValueError(f"tension must be cutoff or none, got {self.tension!r}")
         if self.outside not in ("remove", "stop"):
@@ -278,7 +288,7 @@ pair_style  axisph {pair_style}
 pair_coeff  1 1 {particle_coeff}
 # {target_name}
 pair_coeff  2 2 {target_coeff}
-pair_coeff  1 2 contact stiffness {stiffness!r}
+pair_coeff  1 2 contact stiffness {stiffness!r}{damping}
 set         group particle d_temp {t_particle!r}
 {target_temperature}
 velocity    particle set 0 -${{v}} 0 units box
@@ -393,6 +403,7 @@ def _deck(scene: Scene) -> str:
         target_name=target_name, target_coeff=target_coeff, t_particle=p.temperature,
         target_temperature=target_temperature, wall_at=wall_at,
         nthermo=steps_per_line, outside=scene.outside, stiffness=scene.contact_stiffness,
+        damping=f" damping {scene.contact_damping!r}" if scene.contact_damping else "",
         lost=" lost ignore" if scene.outside == "remove" else "")
 
 
