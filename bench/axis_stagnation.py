@@ -21,7 +21,7 @@ step, at kappa1 = 0.3 and 0.1 and with contact stiffness 2: its period against t
 the penalty contact's springs, 2 pi d / sqrt(2 s M / rho) (d the spacing, s the stiffness,
 M = K + 4 G / 3 of the particle's Al), and its RMS about its running mean. --damping ZETA
 runs the axis column, the variants and the ringing once more with the contact damped at
-ZETA of critical (pair_coeff 1 2 contact ... damping ZETA).
+ZETA of critical (in.map's -var cdamp ZETA).
 Writes docs/data/axis_stagnation.json for bench/stability_report.py.
 """
 
@@ -87,25 +87,15 @@ def stop_of(output: str) -> tuple[str, float | None]:
     return error, 1e9 * float(stop.group(1)) if stop else None
 
 
-# the contact line of in.map, which the damped contact extends
-CONTACT_LINE = "pair_coeff  1 2 contact stiffness ${cstiff}"
+# the name of a variant with the contact damped (in.map's cdamp)
 DAMPED = "contact damping {:g}"
-
-
-def damped_deck(text: str, zeta: float) -> str:
-    """in.map with its contact damped at zeta of critical."""
-    assert CONTACT_LINE + "\n" in text, "in.map's contact line changed"
-    return text.replace(CONTACT_LINE + "\n", f"{CONTACT_LINE} damping {zeta:g}\n")
 
 
 def run(speed: float, tend: float, level: int, damping: float = 0.0) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        deck = Path(tmp) / "in.map"
-        deck.write_text(damped_deck(DECK.read_text(), damping) if damping else
-                        DECK.read_text())
-        result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
+        result = run_lammps(DECK, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": tend, "tdump": 0.5e-9,
-                                       "level": level})
+                                       "level": level, "cdamp": damping})
         error, stopped = stop_of(result.output)
         return {"v": speed, "damping": damping, "stopped_ns": stopped, "error": error,
                 "rows": column_rows(Path(tmp) / "map.dump")}
@@ -116,15 +106,17 @@ def variant(name: str, speed: float, level: int) -> dict:
     contact damped (a name of DAMPED)."""
     text = DECK.read_text()
     assert PAIR_STYLE + "\n" in text, "in.map's pair style changed"
+    damping = 0.0
     if name in VARIANTS:
         text = text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n")
     else:
-        text = damped_deck(text, float(name.split()[-1]))
+        damping = float(name.split()[-1])
     with tempfile.TemporaryDirectory() as tmp:
         deck = Path(tmp) / "in.map"
         deck.write_text(text)
         result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
-                            variables={"v": speed, "tend": 40e-9, "level": level})
+                            variables={"v": speed, "tend": 40e-9, "level": level,
+                                       "cdamp": damping})
         _, stopped = stop_of(result.output)
         tables = [t for t in thermo_tables(result.output) if "f_sph[12]" in t]
         embedded = max(float(np.max(t["f_sph[12]"])) for t in tables) if tables else None
@@ -188,11 +180,10 @@ def ringing(speed: float, kappa1: float, level: int, stiffness: float = 1.0,
         # a frame every step: LAMMPS writes a dump every/time irregularly, and then not at
         # all, once its interval is shorter than the step
         deck = Path(tmp) / "in.map"
-        text = every_step(DECK.read_text())
-        deck.write_text(damped_deck(text, damping) if damping else text)
+        deck.write_text(every_step(DECK.read_text()))
         result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": RING_TIME, "kappa1": kappa1,
-                                       "level": level, "cstiff": stiffness})
+                                       "level": level, "cstiff": stiffness, "cdamp": damping})
         assert result.returncode == 0, result.output[-2000:]
         dx = spacing_of(result.output)
         frames = read_dump(Path(tmp) / "map.dump")
