@@ -42,6 +42,10 @@ SCENES = [
     ("Al on rigid wall, 10 m/s", 10.0, False, ""),
 ]
 NO_VISCOSITY = ("Al on Ti plate, 10 m/s, no viscosity", 10.0, True, "viscosity 0 0 0.01")
+# the contact damped (pair_coeff 1 2 contact damping), run with --only: pair_coeff keywords
+# of the contact by scene name
+DAMPED = ("Al on Ti plate, 10 m/s, contact damping 0.1", 10.0, True, "")
+CONTACT = {DAMPED[0]: "damping 0.1"}
 
 DECK = """
 units si
@@ -62,7 +66,7 @@ fix sph all axisph axisymmetric {dx} energy 0.02
 pair_style axisph {pair}
 pair_coeff 1 1 {al}
 pair_coeff 2 2 {other}
-pair_coeff 1 2 contact
+pair_coeff 1 2 contact {contact}
 balance 1.05 shift x 10 1.05
 {support}
 velocity ball set 0 -{v} 0 units box
@@ -106,7 +110,8 @@ def sphere_points(dx: float) -> np.ndarray:
     return points + np.array([0.0, dx - points[:, 1].min()])
 
 
-def deck(dx: float, speed: float, plate: bool, pair: str, packing: str) -> str:
+def deck(dx: float, speed: float, plate: bool, pair: str, packing: str,
+         contact: str = "") -> str:
     """The deck of one run; the sphere's lowest particles start half a spacing above the
     height where they touch (one spacing above the plate's top particles, half a spacing
     above the wall)."""
@@ -119,7 +124,7 @@ def deck(dx: float, speed: float, plate: bool, pair: str, packing: str) -> str:
         dx=dx, xhi=(PLATE if plate else RADIUS) + 4 * dx,
         ylo=-(PLATE if plate else 0.0) - 4 * dx, yhi=zc + RADIUS + 8 * dx,
         sphere=sphere, lower=PLATE_REGION.format(plate=PLATE) if plate else "",
-        skin=0.4 * dx, pair=pair,
+        skin=0.4 * dx, pair=pair, contact=contact,
         al=pair_coeff_keywords(al, conduction=False, elastic=True),
         other=pair_coeff_keywords(ti if plate else al, conduction=False, elastic=True),
         support=PLATE_SUPPORT.format(base=-PLATE + 2 * dx) if plate else WALL_SUPPORT,
@@ -180,7 +185,7 @@ def run_scene(dx: float, scene: tuple, nprocs: int, packing: str) -> dict:
     name, speed, plate, pair = scene
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "in.hertz"
-        text = deck(dx, speed, plate, pair, packing)
+        text = deck(dx, speed, plate, pair, packing, CONTACT.get(name, ""))
         path.write_text(text)
         if packing == "rings":
             lo = -(PLATE if plate else 0.0) - 4 * dx
@@ -286,6 +291,20 @@ def findings(rows: list[dict]) -> list[str]:
                    "contact is not Hertz's and does not approach it at these spacings (at 50 "
                    "m/s, where delta_max is 2-4 spacings, it comes within 3 %). The "
                    "ring-packed sphere (`axisph.bodies.ring_sphere`) has a round surface.")
+    damped = [(r, b) for r in rows if r["scene"] == DAMPED[0] for b in rows
+              if b["scene"] == SCENES[0][0] and b["dx"] == r["dx"] and b["packing"] == r["packing"]]
+    if damped:
+        change = max(abs(r[k] / b[k] - 1.0) for r, b in damped
+                     for k in ("force_max", "duration", "restitution"))
+        al = load("Al-paper")
+        springs = [r["duration"] * math.sqrt(2.0 * (al.bulk_modulus + 4.0 * al.shear_modulus / 3.0)
+                                             / al.rho0) / (2.0 * math.pi * r["dx"])
+                   for r, _ in damped]
+        spacings = ", ".join(f"{r['dx'] * 1e6:g}" for r, _ in damped)
+        out.append(f"- With the contact damped at {CONTACT[DAMPED[0]].split()[-1]} of critical "
+                   f"F_max, t_c and e change by at most {100 * change:.2f} % ({spacings} um): "
+                   f"the contact lasts {min(springs):.0f}-{max(springs):.0f} periods of the "
+                   "contact springs, whose own oscillation is what the damping takes.")
     e = [r["restitution"] for r in rows]
     before = max(r["impulse_before_touch"] for r in rows)
     out.append(f"- Restitution {min(e):.3f} to {max(e):.4f} (lowest at 50 m/s, where the "
@@ -328,7 +347,7 @@ def main() -> None:
     parser.add_argument("--packing", choices=["rings", "lattice"], nargs="+",
                         default=["rings"], help="the sphere's particles (see axisph.bodies)")
     parser.add_argument("--from-json", type=Path)
-    parser.add_argument("--only", choices=[name for name, *_ in SCENES + [NO_VISCOSITY]],
+    parser.add_argument("--only", choices=[name for name, *_ in SCENES + [NO_VISCOSITY, DAMPED]],
                         help="run this scene alone")
     parser.add_argument("--append", action="store_true",
                         help="add the rows to those of --json instead of replacing them")
@@ -348,7 +367,8 @@ def main() -> None:
     for packing, dx in itertools.product(args.packing, args.dx):
         scenes = SCENES + ([NO_VISCOSITY] if dx == args.dx[min(1, len(args.dx) - 1)] else [])
         if args.only:
-            scenes = [scene for scene in SCENES + [NO_VISCOSITY] if scene[0] == args.only]
+            scenes = [scene for scene in SCENES + [NO_VISCOSITY, DAMPED]
+                      if scene[0] == args.only]
         for scene in scenes:
             rows.append(run_scene(dx, scene, args.np, packing))
             r = rows[-1]
