@@ -1209,8 +1209,8 @@ std::string FixAxisph::axis_convergence(tagint worst)
                      "particle within its support has the area m / (rho r) of {:.3g} "
                      "spacings squared (1 in a lattice), more than the (r, z) plane there "
                      "can hold; the bodies pass through each other on the axis (a stiffer "
-                     "penalty contact, pair_coeff I J contact stiffness 2, keeps them apart "
-                     "longer)", found[0] / dx, area);
+                     "or damped penalty contact, pair_coeff I J contact stiffness 2 or "
+                     "damping 0.1, keeps them apart longer)", found[0] / dx, area);
 }
 
 /* ---------------------------------------------------------------------- */
