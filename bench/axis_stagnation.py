@@ -21,7 +21,8 @@ step, at kappa1 = 0.3 and 0.1 and with contact stiffness 2: its period against t
 the penalty contact's springs, 2 pi d / sqrt(2 s M / rho) (d the spacing, s the stiffness,
 M = K + 4 G / 3 of the particle's Al), and its RMS about its running mean. --damping ZETA
 runs the axis column, the variants and the ringing once more with the contact damped at
-ZETA of critical (in.map's -var cdamp ZETA).
+ZETA of critical (in.map's -var cdamp ZETA), and with --variants the column at 1000 m/s
+with each variant and the damped contact.
 Writes docs/data/axis_stagnation.json for bench/stability_report.py.
 """
 
@@ -50,8 +51,9 @@ COLUMN = 1e-6
 AL = 1
 # the pair style of in.map and the variants run against it
 PAIR_STYLE = "pair_style  axisph viscosity 1.0 2.0 0.01"
+DEFAULT = "default (Balsara switch, h = 2 dx)"
 VARIANTS = {
-    "default (Balsara switch, h = 2 dx)": PAIR_STYLE,
+    DEFAULT: PAIR_STYLE,
     "no switch (viscosity monaghan)": "pair_style  axisph viscosity monaghan 1.0 2.0 0.01",
     "Cullen-Dehnen switch": "pair_style  axisph viscosity cullen 1.0 2.0 0.01",
     "viscosity alpha 2, beta 4": "pair_style  axisph viscosity 2.0 4.0 0.01",
@@ -91,13 +93,23 @@ def stop_of(output: str) -> tuple[str, float | None]:
 DAMPED = "contact damping {:g}"
 
 
-def run(speed: float, tend: float, level: int, damping: float = 0.0) -> dict:
+def run(speed: float, tend: float, level: int, damping: float = 0.0,
+        name: str | None = None) -> dict:
+    """The axis column of in.map at ``speed``, with the contact damped and the pair style
+    of VARIANTS[name] if given."""
+    text = DECK.read_text()
+    if name is not None:
+        assert PAIR_STYLE + "\n" in text, "in.map's pair style changed"
+        text = text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n")
     with tempfile.TemporaryDirectory() as tmp:
-        result = run_lammps(DECK, nprocs=1, cwd=Path(tmp),
+        deck = Path(tmp) / "in.map"
+        deck.write_text(text)
+        result = run_lammps(deck, nprocs=1, cwd=Path(tmp),
                             variables={"v": speed, "tend": tend, "tdump": 0.5e-9,
                                        "level": level, "cdamp": damping})
         error, stopped = stop_of(result.output)
-        return {"v": speed, "damping": damping, "stopped_ns": stopped, "error": error,
+        return {"v": speed, "damping": damping, "variant": name or DEFAULT,
+                "stopped_ns": stopped, "error": error,
                 "rows": column_rows(Path(tmp) / "map.dump")}
 
 
@@ -223,6 +235,10 @@ def main() -> None:
     args = parser.parse_args()
     dampings = [0.0] + ([args.damping] if args.damping else [])
     runs = [run(v, args.tend, args.level, z) for z in dampings for v in args.speeds]
+    # with the damped contact the runs go on: the column at 1000 m/s with each variant
+    if args.damping and args.variants:
+        runs += [run(1000.0, args.tend, args.level, args.damping, name)
+                 for name in VARIANTS if name != DEFAULT]
     names = list(VARIANTS) + ([DAMPED.format(args.damping)] if args.damping else [])
     variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in names
                 ] if args.variants else []

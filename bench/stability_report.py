@@ -93,9 +93,9 @@ def axis_section(data):
          "lowest Al particle there), frame by frame every 0.5 ns. The particle starts at "
          "473 K; the paper's Al melts at 903 K."),
         "",
-        ("| v (m/s) | contact damping | stopped (ns) | T median (K) | T max (K) | "
+        ("| v (m/s) | contact damping | pair style | stopped (ns) | T median (K) | T max (K) | "
          "spread of v_z (m/s) | fastest inward v_r (m/s) | smallest r (um) |"),
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     def span(rows, key):
         values = [row[key] for row in rows]
@@ -104,7 +104,8 @@ def axis_section(data):
     for r in data["runs"]:
         rows = r["rows"]
         lines.append(
-            f"| {r['v']:g} | {r.get('damping', 0.0):g} | {fmt(r['stopped_ns'], '.2f')} | "
+            f"| {r['v']:g} | {r.get('damping', 0.0):g} | {r.get('variant', 'default')} | "
+            f"{fmt(r['stopped_ns'], '.2f')} | "
             f"{span(rows, 'T_median_K')} | "
             f"{span(rows, 'T_max_K')} | {span(rows, 'vz_spread_m_s')} | "
             f"{min(row['vr_min_m_s'] for row in rows):.0f} | "
@@ -223,10 +224,12 @@ def ringing_section(data):
 
 def damped_column(data) -> str:
     """The axis column with the contact damped (--damping), against the undamped runs."""
-    damped = [r for r in data["runs"] if r.get("damping")]
+    default = data["runs"][0].get("variant")
+    damped = [r for r in data["runs"] if r.get("damping") and r.get("variant") == default]
     if not damped:
         return " Nothing built yet treats the disorder itself."
     fast = [r for r in damped if r["v"] > min(x["v"] for x in damped)]
+    others = [r for r in data["runs"] if r.get("damping") and r.get("variant") != default]
     stops = [r for r in fast if r["stopped_ns"] is not None]
     return (f" With the contact damped at {damped[0]['damping']:g} of critical (`--damping`) "
             + ("the faster runs do not stop within 5 ns" if not stops
@@ -237,7 +240,16 @@ def damped_column(data) -> str:
                         f"median temperature is {min(row['T_median_K'] for row in r['rows']):.0f}"
                         f"-{max(row['T_median_K'] for row in r['rows']):.0f} K" for r in fast)
             + ". The damping calms the first rows at the contact (below), not the column "
-            "above them; nothing built yet treats that disorder.")
+            "above them; nothing built yet treats that disorder."
+            + (f" With the other settings at {others[0]['v']:g} m/s (damped as well) the "
+               "largest spread of v_z is "
+               + ", ".join(f"{max(row['vz_spread_m_s'] for row in r['rows']):.0f} m/s with "
+                           f"{r['variant']}" for r in sorted(
+                               others, key=lambda r: max(x['vz_spread_m_s'] for x in r['rows'])))
+               + f" (the default: {max(row['vz_spread_m_s'] for row in fast[0]['rows']):.0f}"
+               " m/s): less viscosity and a wider kernel scatter the column more, the Shepard "
+               "form of the momentum sums least, whose stress on the axis row is the one "
+               "too low in the plate impact below." if others else ""))
 
 
 def damped_remark(rings, change) -> str:
