@@ -8,9 +8,9 @@ at 20 m/s onto the other at rest, planar, at the reference temperature, no visco
 143 ns, with pair_style axisph's default artificial stress (artstress 0.3 4) and without
 it (artstress 0 4), at kappa1 = 0.3, 0.15 and 0.075: the change of kinetic plus internal
 energy over the initial kinetic energy. Without viscosity the blocks keep vibrating after
-they part, and the work of the artificial stress, booked with the velocities before each
-kick, drifts at first order in the step. Prints a table and writes
-docs/data/artstress_energy.json.
+they part: the check that the work of the artificial stress is booked over each kick with
+the mean of the velocities before and after it (booked with those before alone, it drifts
+at first order in the step). Prints a table and writes docs/data/artstress_energy.json.
 """
 
 from __future__ import annotations

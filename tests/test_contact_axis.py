@@ -165,16 +165,13 @@ def test_elastic_bodies_bounce_without_viscosity(tmp_path: Path) -> None:
     assert t["c_vbot"][-1] < -17.0 and abs(t["c_vtop"][-1]) < 3.0 and t["v_gap"][-1] > 0.5e-6
 
 
-@pytest.mark.parametrize("art", [
-    "artstress 0 4",
-    pytest.param("", marks=pytest.mark.xfail(
-        strict=True, reason="with the default artificial stress and no viscosity the blocks "
-        "lose about a quarter of their kinetic energy by 143 ns (its work is not booked "
-        "exactly; with any viscosity the vibrations and the loss are small)")),
-])
+@pytest.mark.parametrize("art", ["artstress 0 4", ""])
 def test_elastic_bodies_without_viscosity_keep_their_energy(tmp_path: Path, art: str) -> None:
     # the same bounce at the reference temperature (no thermal pressure): kinetic plus
-    # internal energy stays within 1 % of the kinetic energy over 143 ns
+    # internal energy stays within 1 % of the kinetic energy over 143 ns, with the default
+    # artificial stress too (its work over each kick is its force times the mean of the
+    # velocities before and after it; booked with those before alone, the blocks lost a
+    # quarter of their kinetic energy)
     material = "rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9"
     text = BLOCKS.format(pair=f"viscosity monaghan 0 0 0.01 {art}", material=material,
                          v=20.0, steps=3000).replace("f_sph[6] f_sph[13]",
@@ -438,7 +435,7 @@ region top block INF INF 0 INF -0.5 0.5 units box
 set region top type 2
 neighbor 0.1e-6 bin
 neigh_modify every 1 delay 0 check yes
-fix sph all axisph axisymmetric 0.5e-6
+fix sph all axisph axisymmetric 0.5e-6 energy 0.1
 pair_style axisph viscosity monaghan 0 0 0.01 artcond {artcond}
 pair_coeff 1 1 {al}
 pair_coeff 2 2 {al2}
@@ -457,7 +454,9 @@ def test_artificial_conductivity_moves_no_heat_at_equal_temperatures(tmp_path: P
     # boundary of the materials): its temperatures stay within 0.05 K of the start (the
     # round-off of the energy update), and the artificial conductivity, driven by
     # temperature differences, changes them by less than 0.1 K (driven by the jump of
-    # c_v T at the materials' boundary it would move 58 K in 100 steps)
+    # c_v T at the materials' boundary it would move 58 K in 100 steps); without viscosity
+    # the compressed ring's energy drifts by about 5 % of the reference energy in these 100
+    # steps (4 % without the artificial stress), hence the watchdog's wider tolerance
     elastic = AL.split(" strength")[0] + " strength elastic"
     al2 = elastic.replace("cv 880", "cv 500")
     temps = {}

@@ -981,6 +981,10 @@ void FixAxisph::final_integrate()
     const double dtfm = dt / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
+    // the pair style booked the work of the artificial stress with the velocities before
+    // the kick; over the kick it is its force times their mean (kept, not heat)
+    qart[i] -= 0.5 * dtfm * dtfm *
+        (term[T_ARTIFICIAL_FR] * f[i][0] + term[T_ARTIFICIAL_FZ] * f[i][1]);
     local[2] += 0.5 * dt * ((f[i][0] - fpair[i][0]) * (vr + v[i][0]) +
                             (f[i][1] - fpair[i][1]) * (vz + v[i][1]));
   }

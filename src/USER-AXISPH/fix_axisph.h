@@ -81,7 +81,7 @@ class FixAxisph : public Fix {
   // viscosity switch (also ghosts)
   enum { E_ZZ, E_RR, E_TT, E_ZR, E_SPIN, NSTRAIN };
   enum { T_VISCOUS, T_SLIDING, T_CONTACT_ENERGY, T_CONTACT_STIFFNESS, T_SIGNAL, T_ERODED,
-         T_ARTIFICIAL, T_FLOW, T_DAMPING, NTERMS };
+         T_ARTIFICIAL, T_FLOW, T_DAMPING, T_ARTIFICIAL_FR, T_ARTIFICIAL_FZ, NTERMS };
   double **strain_rate() const { return strain; }
   double **step_terms() const { return terms; }
   double **pair_force() const { return fpair; }

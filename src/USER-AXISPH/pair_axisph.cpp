@@ -84,6 +84,9 @@ enum { SH_LRR, SH_LZZ, SH_LRZ, SH_URR, SH_UZZ, SH_URZ, SH_WTILDE, SH_SPREAD, SH_
 // the contact forces, energy and stiffness (momentum)
 enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_FLOW, SUM_ART,
        SUM_SLIDE, SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, SUM_DAMP, NSUM };
+// the momentum pass keeps the force of the artificial stress in the columns of the velocity
+// gradients, which the strain rates have taken by then
+enum { SUM_ARTFR = SUM_DUDZ, SUM_ARTFZ = SUM_DVDR };
 // columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
 // form), the gradient corrections L and U, sound speed, density, area, radius, viscosity
 // switch, Shepard sum W of the own body, pressure and temperature
@@ -1486,12 +1489,15 @@ void PairAxisph::momentum()
 
   // the force sums only, and the contact ones where bodies touch
   // (SUM_FLOW only with the artificial conductivity, SUM_ART with the artificial stress)
-  if (force->newton_pair)
-    halo.reverse(msum[0], NWORK, SUM_FZ,
-                 any_contact         ? NSUM - SUM_FZ
-                     : art_eps > 0.0 ? SUM_ART + 1 - SUM_FZ
-                     : alpha_u > 0.0 ? SUM_FLOW + 1 - SUM_FZ
-                                     : SUM_VISC + 1 - SUM_FZ);
+  // (and the force of the artificial stress, in the first columns, with it)
+  if (force->newton_pair) {
+    const int first = (art_eps > 0.0) ? static_cast<int>(SUM_ARTFR) : SUM_FZ;
+    halo.reverse(msum[0], NWORK, first,
+                 any_contact         ? NSUM - first
+                     : art_eps > 0.0 ? SUM_ART + 1 - first
+                     : alpha_u > 0.0 ? SUM_FLOW + 1 - first
+                                     : SUM_VISC + 1 - first);
+  }
   finish_forces();
 }
 
@@ -1525,6 +1531,7 @@ struct PairTerms {
   double gar, gaz, gbr, gbz;    // L-corrected gradients (radial force, radial velocity)
   double uar, uaz, ubr, ubz;    // U-corrected gradients (axial force, axial velocity)
   double fr, fz, heat, art;    // force, viscous heating, work of the artificial stress
+  double art_r, art_z;         // the artificial stress's part of the force
 };
 
 template <bool AXISYM, bool CONSERVE, bool IMAGE, bool ART, bool SPLIT = true>
@@ -1577,7 +1584,7 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
   t.fr = ar + br + pi * mgr;
   t.fz = IMAGE ? 0.0 : az + bz + pi * mgz;
   t.heat = 0.5 * pi * (dvr * mgr + (IMAGE ? 0.0 : dvz * mgz));
-  t.art = 0.0;
+  t.art = t.art_r = t.art_z = 0.0;
   if (ART) {
     // R of b as a sees it: a mirror image has the reflected shear component and radius
     const int qa = 3 * a, qb = 3 * b;
@@ -1592,6 +1599,8 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
     t.fr += tr;
     t.fz += tz;
     t.art = 0.5 * (dvr * tr + dvz * tz);
+    t.art_r = tr;
+    t.art_z = tz;
   }
   return t;
 }
@@ -1681,14 +1690,22 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   suma[SUM_FR] += vb * t.fr;
   suma[SUM_VISC] += vb * t.heat;
   suma[SUM_FLOW] += vb * flow;
-  if (art) suma[SUM_ART] += vb * t.art;
+  if (art) {
+    suma[SUM_ART] += vb * t.art;
+    suma[SUM_ARTFR] += vb * t.art_r;
+    suma[SUM_ARTFZ] += vb * t.art_z;
+  }
   if (is_contact) suma[SUM_SLIDE] += vb * slide;
   if (own_b) {
     sumb[SUM_FZ] -= va * t.fz;
     sumb[SUM_FR] -= va * t.fr;
     sumb[SUM_VISC] += va * t.heat;
     sumb[SUM_FLOW] -= va * flow;
-    if (art) sumb[SUM_ART] += va * t.art;
+    if (art) {
+      sumb[SUM_ART] += va * t.art;
+      sumb[SUM_ARTFR] -= va * t.art_r;
+      sumb[SUM_ARTFZ] -= va * t.art_z;
+    }
     if (is_contact) sumb[SUM_SLIDE] += va * slide;
   }
 }
@@ -1977,8 +1994,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const double xi = x[3 * i], yi = x[3 * i + 1], vri = v[3 * i], vzi = v[3 * i + 1];
   const double va = pd[NPD * i + PD_VOL];
 
-  double fz = 0.0, fr = 0.0, heat = 0.0, work = 0.0, gain = 0.0;
-#pragma omp simd reduction(+ : fz, fr, heat, work, gain)
+  double fz = 0.0, fr = 0.0, heat = 0.0, work = 0.0, gain = 0.0, afr = 0.0, afz = 0.0;
+#pragma omp simd reduction(+ : fz, fr, heat, work, gain, afr, afz)
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
@@ -1993,7 +2010,11 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     fz += vb * t.fz;
     fr += vb * t.fr;
     heat += vb * t.heat;
-    if (ART) work += vb * t.art;
+    if (ART) {
+      work += vb * t.art;
+      afr += vb * t.art_r;
+      afz += vb * t.art_z;
+    }
     const double flow =
         FLOW ? artificial_flow<AXISYM>(pd, i, j, dr * dr + dz * dz, fdr, flow_i[jtype]) : 0.0;
     if (FLOW) gain += vb * flow;
@@ -2003,14 +2024,22 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     sums[row + SUM_FR] -= so * t.fr;
     sums[row + SUM_VISC] += so * t.heat;
     if (FLOW) sums[row + SUM_FLOW] -= so * flow;
-    if (ART) sums[row + SUM_ART] += so * t.art;
+    if (ART) {
+      sums[row + SUM_ART] += so * t.art;
+      sums[row + SUM_ARTFR] -= so * t.art_r;
+      sums[row + SUM_ARTFZ] -= so * t.art_z;
+    }
   }
   double *sum_i = sums + NWORK * i;
   sum_i[SUM_FZ] += fz;
   sum_i[SUM_FR] += fr;
   sum_i[SUM_VISC] += heat;
   if (FLOW) sum_i[SUM_FLOW] += gain;
-  if (ART) sum_i[SUM_ART] += work;
+  if (ART) {
+    sum_i[SUM_ART] += work;
+    sum_i[SUM_ARTFR] += afr;
+    sum_i[SUM_ARTFZ] += afz;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -2040,6 +2069,8 @@ void PairAxisph::finish_forces()
     term[FixAxisph::T_VISCOUS] = sum[SUM_VISC] * rr;
     term[FixAxisph::T_FLOW] = sum[SUM_FLOW] * rr;
     term[FixAxisph::T_ARTIFICIAL] = sum[SUM_ART] * rr;
+    term[FixAxisph::T_ARTIFICIAL_FR] = art_eps > 0.0 ? rmass[i] * sum[SUM_ARTFR] * rr : 0.0;
+    term[FixAxisph::T_ARTIFICIAL_FZ] = art_eps > 0.0 ? rmass[i] * sum[SUM_ARTFZ] * rr : 0.0;
     term[FixAxisph::T_SLIDING] = (sum[SUM_SLIDE] + sum[SUM_FRICTION]) * rr;
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
