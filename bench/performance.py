@@ -905,12 +905,19 @@ def write_doc(args, lattice, scaling, l8, rows):
 
 # what each saved comparison of two builds (docs/data/compare-builds*.json) measured
 COMPARE_TITLES = {
+    "a52f3fa": "the build before the artificial stress's work over the kick",
     "3707695": "the build before the stored pair factor of the artificial stress",
     "5a0e9de": "the build before the branch-free pair loops",
     "a555195": "the build before the branch-free artificial stress and the smaller reverse "
                "communication",
 }
 COMPARE_NOTES = {
+    ("a52f3fa", 1): (
+        "The artificial stress's force kept per atom (two more sums per pair in the momentum "
+        "loop, four more columns in its reverse communication) for its work over the kick: "
+        "the default impact runs 0.97 times as fast in this run, 0.93 and 0.86 in two "
+        "earlier ones of the same command, within this machine's spread (the unchanged "
+        "heat-only scene moved by 0.73 to 1.01 in them)."),
     ("3707695", 1): (
         "The stored pair factor of the artificial stress (the momentum loop no longer "
         "evaluates the kernel again) changes the default impact by 1.03, within the spread "
