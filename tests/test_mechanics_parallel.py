@@ -37,12 +37,15 @@ def worst(a, b):
     return err
 
 
-@pytest.mark.parametrize("nprocs,newton,artstress",
-                         [(2, "on", 0.0), (2, "off", 0.0), (1, "off", 0.0), (2, "on", 0.3),
-                          (4, "on", 0.0), (8, "on", 0.0)])
+@pytest.mark.parametrize("nprocs,newton,artstress,cdamp",
+                         [(2, "on", 0.0, 0.0), (2, "off", 0.0, 0.0), (1, "off", 0.0, 0.0),
+                          (2, "on", 0.3, 0.0), (4, "on", 0.0, 0.0), (8, "on", 0.0, 0.0),
+                          (2, "on", 0.3, 0.1), (2, "off", 0.3, 0.1)])
 def test_impact_independent_of_ranks_and_newton(tmp_path: Path, nprocs: int, newton: str,
-                                                artstress: float) -> None:
-    common = {"dx": 0.5e-6, "tend": 6e-9, "tdump": 2e-9, "artstress": artstress}
+                                                artstress: float, cdamp: float) -> None:
+    # (the damped contact and the artificial stress exchange sums of their own)
+    common = {"dx": 0.5e-6, "tend": 6e-9, "tdump": 2e-9, "artstress": artstress,
+              "cdamp": cdamp}
     run_deck(SPHERE, tmp_path, dump="ref.dump", **common)
     run_deck(SPHERE, tmp_path, nprocs=nprocs, dump="other.dump", newton=newton, **common)
     a = by_start(read_dump(tmp_path / "ref.dump"))
