@@ -66,6 +66,7 @@ variable alpha index 1.0
 variable visc index {{visc}}
 variable artstress index 0.3
 variable qmin index 0.0025
+variable cdamp index 0
 variable temp index 293.15
 variable strength index "johnson/cook {JOHNSON_COOK}"
 """
