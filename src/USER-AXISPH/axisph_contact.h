@@ -112,7 +112,6 @@ class ContactPenalty : public ContactForce {
   // squared frequency of a particle of density rho in the contact layer
   double omega2(double m, double rho) const { return 2.0 * scale * m / (rho * d * d); }
   double friction() const { return mu; }
-  double damping() const { return zeta; }
   // c of a particle of stiffness kappa and reference density rho0
   double damping_coeff(double kappa, double rho0) const
   {

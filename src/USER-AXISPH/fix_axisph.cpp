@@ -512,6 +512,7 @@ void FixAxisph::attach(const std::vector<Material> *materials, Axisph::Conductio
   conduction = cond;
   h = smoothing_length;
   mech = (*mat)[1].mechanical();
+  // a contact damped from now on: the step arrays grow again, with the damping forces
   if (damped_contact && !damped) nmax_step = 0;
   damped = damped_contact;
 }
@@ -966,7 +967,7 @@ void FixAxisph::final_integrate()
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
     const double *term = terms[i];
-    const double sliding = term[T_SLIDING] + (damped ? damping * term[T_DAMPING] : 0.0);
+    const double sliding = term[T_SLIDING] + damping * term[T_DAMPING];
     temp[i] = m.heated(rho[i], temp[i], dt * (term[T_VISCOUS] + sliding + term[T_FLOW]) / m.cv);
     local[0] += dt * rmass[i] * term[T_VISCOUS];
     qvisc[i] += dt * term[T_VISCOUS];

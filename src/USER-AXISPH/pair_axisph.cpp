@@ -1826,13 +1826,14 @@ void PairAxisph::penalty_pass()
     si[SUM_PFZ] += fz;
     si[SUM_FRICTION] += 0.5 * heat / vol[i];
     // the image of j seen by i and of i seen by j: phi depends on r_i + r_j and z_i - z_j
-    double image_fdr = 0.0, ir = 0.0, iz = 0.0;
+    double image_fdr = 0.0, image_dr = 0.0, ir = 0.0, iz = 0.0;
     if (axisym) {
       const MirrorImage image(x[i][0], x[j][0], dz);
       if (image.rsq < kernel.cutsq) {
         image_fdr = kernel.dwdr_over_r(sqrt(image.rsq));
+        image_dr = image.dr;
         const double fm = -area * weight * image_fdr;
-        ir = fm * image.dr;
+        ir = fm * image_dr;
         iz = fm * dz;
       }
     }
@@ -1843,7 +1844,7 @@ void PairAxisph::penalty_pass()
       // the damping part of the same forces, for the heat of fix axisph
       const double dw = damped[i] + damped[j];
       const double dn = -area * dw * geometry[c.pair], dm = -area * dw * image_fdr;
-      const double dfr = dn * dr, dfz = dn * dz, dir = dm * (x[i][0] + x[j][0]), diz = dm * dz;
+      const double dfr = dn * dr, dfz = dn * dz, dir = dm * image_dr, diz = dm * dz;
       double *di = &damp_force[2 * i], *dj = &damp_force[2 * j];
       di[0] += dfr + dir;
       di[1] += dfz + diz;
