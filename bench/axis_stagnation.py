@@ -113,16 +113,13 @@ def run(speed: float, tend: float, level: int, damping: float = 0.0,
                 "rows": column_rows(Path(tmp) / "map.dump")}
 
 
-def variant(name: str, speed: float, level: int) -> dict:
-    """in.map at ``speed`` to 40 ns with the pair style of VARIANTS[name], or with the
-    contact damped (a name of DAMPED)."""
+def variant(name: str, speed: float, level: int, damping: float = 0.0) -> dict:
+    """in.map at ``speed`` to 40 ns with the pair style of VARIANTS[name] (the default
+    under a name of DAMPED) and the contact damped at ``damping``."""
     text = DECK.read_text()
     assert PAIR_STYLE + "\n" in text, "in.map's pair style changed"
-    damping = 0.0
     if name in VARIANTS:
         text = text.replace(PAIR_STYLE + "\n", VARIANTS[name] + "\n")
-    else:
-        damping = float(name.split()[-1])
     with tempfile.TemporaryDirectory() as tmp:
         deck = Path(tmp) / "in.map"
         deck.write_text(text)
@@ -239,8 +236,9 @@ def main() -> None:
     if args.damping and args.variants:
         runs += [run(1000.0, args.tend, args.level, args.damping, name)
                  for name in VARIANTS if name != DEFAULT]
-    names = list(VARIANTS) + ([DAMPED.format(args.damping)] if args.damping else [])
-    variants = [variant(name, v, args.level) for v in (1000.0, 1500.0) for name in names
+    names = [(name, 0.0) for name in VARIANTS] + (
+        [(DAMPED.format(args.damping), args.damping)] if args.damping else [])
+    variants = [variant(name, v, args.level, z) for v in (1000.0, 1500.0) for name, z in names
                 ] if args.variants else []
     # the damping acts between bodies; the two halves of the plate impact are one body
     plate = [plate_rows(name) for name in VARIANTS] if args.variants else []

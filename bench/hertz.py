@@ -35,17 +35,16 @@ from common import DATA, DOCS, checked
 
 RADIUS = 10e-6
 PLATE = 25e-6
-# the scenes: name, speed, with a plate (else on the rigid wall), pair style keywords
+# the scenes: name, speed, with a plate (else on the rigid wall), pair style keywords,
+# pair_coeff 1 2 contact keywords
 SCENES = [
-    ("Al on Ti plate, 10 m/s", 10.0, True, ""),
-    ("Al on Ti plate, 50 m/s", 50.0, True, ""),
-    ("Al on rigid wall, 10 m/s", 10.0, False, ""),
+    ("Al on Ti plate, 10 m/s", 10.0, True, "", ""),
+    ("Al on Ti plate, 50 m/s", 50.0, True, "", ""),
+    ("Al on rigid wall, 10 m/s", 10.0, False, "", ""),
 ]
-NO_VISCOSITY = ("Al on Ti plate, 10 m/s, no viscosity", 10.0, True, "viscosity 0 0 0.01")
-# the contact damped (pair_coeff 1 2 contact damping), run with --only: pair_coeff keywords
-# of the contact by scene name
-DAMPED = ("Al on Ti plate, 10 m/s, contact damping 0.1", 10.0, True, "")
-CONTACT = {DAMPED[0]: "damping 0.1"}
+NO_VISCOSITY = ("Al on Ti plate, 10 m/s, no viscosity", 10.0, True, "viscosity 0 0 0.01", "")
+# the contact damped, run with --only
+DAMPED = ("Al on Ti plate, 10 m/s, contact damping 0.1", 10.0, True, "", "damping 0.1")
 
 DECK = """
 units si
@@ -182,10 +181,10 @@ def measure(output: str, dx: float, speed: float) -> dict:
 
 
 def run_scene(dx: float, scene: tuple, nprocs: int, packing: str) -> dict:
-    name, speed, plate, pair = scene
+    name, speed, plate, pair, contact = scene
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "in.hertz"
-        text = deck(dx, speed, plate, pair, packing, CONTACT.get(name, ""))
+        text = deck(dx, speed, plate, pair, packing, contact)
         path.write_text(text)
         if packing == "rings":
             lo = -(PLATE if plate else 0.0) - 4 * dx
@@ -301,7 +300,7 @@ def findings(rows: list[dict]) -> list[str]:
                                              / al.rho0) / (2.0 * math.pi * r["dx"])
                    for r, _ in damped]
         spacings = ", ".join(f"{r['dx'] * 1e6:g}" for r, _ in damped)
-        out.append(f"- With the contact damped at {CONTACT[DAMPED[0]].split()[-1]} of critical "
+        out.append(f"- With the contact damped at {DAMPED[4].split()[-1]} of critical "
                    f"F_max, t_c and e change by at most {100 * change:.2f} % ({spacings} um): "
                    f"the contact lasts {min(springs):.0f}-{max(springs):.0f} periods of the "
                    "contact springs, whose own oscillation is what the damping takes.")
@@ -321,7 +320,7 @@ def figure(rows: list[dict]) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, len(SCENES), figsize=(4.2 * len(SCENES), 3.4))
-    for ax, (name, speed, plate, _) in zip(axes, SCENES):
+    for ax, (name, speed, plate, *_) in zip(axes, SCENES):
         t, f = hertz_of(speed, plate).history()
         ax.plot(t * 1e9, f * 1e3, "k-", lw=2, label="Hertz")
         for r in rows:
