@@ -202,6 +202,11 @@ def test_damped_contact_heats_by_the_work_of_its_forces(tmp_path: Path, geometry
         runs[zeta] = thermo_tables(result.output)[-1]
     plain, damped = runs[0.0], runs[0.3]
     kinetic = damped["f_sph[4]"][0]
+    # apart, the damped contact does nothing: the block moves at its speed, nothing heats
+    apart = damped["v_gap"] > 0.5e-6 + 1e-9
+    assert np.count_nonzero(apart[:20]) == 20
+    assert np.allclose(damped["c_vtop"][:20], -20.0, rtol=1e-12, atol=0.0)
+    assert np.all(damped["f_sph[10]"][:20] == 0.0)
     assert np.all(plain["f_sph[10]"] == 0.0)
     heat = damped["f_sph[10]"][-1]
     assert 0.01 * kinetic < heat < 0.2 * kinetic
