@@ -461,7 +461,8 @@ def test_artificial_conductivity_moves_no_heat_at_equal_temperatures(tmp_path: P
     # temperature differences, changes them by less than 0.1 K (driven by the jump of
     # c_v T at the materials' boundary it would move 58 K in 100 steps); without viscosity
     # the compressed ring's energy drifts by about 5 % of the reference energy in these 100
-    # steps (4 % without the artificial stress), hence the watchdog's wider tolerance
+    # steps (4 % without the artificial stress; the axis, docs/verification-energy.md), hence
+    # the watchdog's wider tolerance
     elastic = AL.split(" strength")[0] + " strength elastic"
     al2 = elastic.replace("cv 880", "cv 500")
     temps = {}
@@ -477,6 +478,55 @@ def test_artificial_conductivity_moves_no_heat_at_equal_temperatures(tmp_path: P
         assert np.max(np.abs(off - 293.15)) < 0.05
         assert np.max(np.abs(on - off)) < 0.1
 
+
+
+COMPRESSED = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+atom_modify map array
+lattice sq 0.5e-6 origin 0.5 0.5 0.0
+region box block {xlo} 30e-6 -15e-6 15e-6 -0.5 0.5 units box
+create_box 1 box
+region ball sphere {centre} 0 0 8e-6 units box
+create_atoms 1 region ball
+neighbor 0.1e-6 bin
+neigh_modify every 1 delay 0 check yes
+fix sph all axisph {geometry} 0.5e-6 energy 1 kappa1 {kappa1}
+pair_style axisph viscosity monaghan 0 0 0.01
+pair_coeff 1 1 {material}
+region ring block {inner} {outer} -2e-6 2e-6 -0.5 0.5 units box
+set region ring d_rho 2750
+thermo_style custom step time f_sph[15]
+thermo_modify format float %.10g norm no
+run {steps}
+"""
+
+
+@pytest.mark.parametrize("geometry", ["planar", "axisymmetric"])
+def test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step(
+        tmp_path: Path, geometry: str) -> None:
+    # an elastic disc (planar) or torus (axisymmetric, at r = 12-28 um, no mirror images)
+    # with a ring compressed by 1.85 % and no viscosity: the scheme conserves kinetic plus
+    # internal energy but for the error of the time integration, so that sixteen times
+    # shorter steps over the same 5 ns leave less than a fifth of the drift (measured
+    # 0.04 and 0.10); a force that is not the adjoint of the strain rate leaves a drift that
+    # does not shrink with the step (at the axis, where the mirror images are exact for
+    # uniform states but not the adjoint: 4.7 % and 2.3 % of the ring's stored energy)
+    place = ({"xlo": -15e-6, "centre": 0.0, "inner": 2e-6, "outer": 4e-6}
+             if geometry == "planar" else
+             {"xlo": 0.0, "centre": 20e-6, "inner": 19e-6, "outer": 21e-6})
+    material = "rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength elastic"
+    drift = {}
+    for kappa1, steps in ((0.3, 100), (0.01875, 1600)):
+        deck = COMPRESSED.format(geometry=geometry, kappa1=kappa1, steps=steps,
+                                 material=material, **place)
+        result = run_text(deck, tmp_path, name=f"in.{kappa1}")
+        assert result.returncode == 0, result.output[-2000:]
+        drift[kappa1] = thermo_tables(result.output)[-1]["f_sph[15]"][-1]
+    assert 1e-3 < abs(drift[0.3]) < 0.03
+    assert abs(drift[0.01875]) < 0.2 * abs(drift[0.3])
 
 PUSHED = (SPHERE.replace("region ball sphere 0 0 0 10e-6 units box",
                          "region ball sphere 0 0 0 5e-6 units box")
