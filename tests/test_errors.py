@@ -230,6 +230,15 @@ CASES.update({
                         "face ylo given twice"),
     "wall unknown keyword": (mech().replace("run 1", "fix w all axisph/wall ylo 0 glue 1\nrun 1"),
                              "Unknown fix axisph/wall keyword: glue"),
+    "wall damping above 0.5": (mech().replace("run 1", "fix w all axisph/wall ylo 0 damping 0.6\n"
+                                                     "run 1"),
+                               "damping must be in [0,0.5], got 0.6"),
+    "negative wall damping": (mech().replace("run 1", "fix w all axisph/wall ylo 0 damping -0.1\n"
+                                                    "run 1"),
+                              "damping must be in [0,0.5], got -0.1"),
+    "wall damping without value": (mech().replace("run 1", "fix w all axisph/wall ylo 0 damping"
+                                                         "\nrun 1"),
+                                   "fix axisph/wall damping"),
     "wall without faces": (mech().replace("run 1", "fix w all axisph/wall stiffness 2\nrun 1"),
                            "needs at least one face"),
     "wall in a heat-only scene": (deck(run="fix w all axisph/wall ylo 0\nrun 1\n"),

@@ -4,6 +4,7 @@ energy and mass, and sums up what the dump holds; the VTU export holds the dump'
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import axisph.scene
@@ -73,8 +74,11 @@ def test_deck_defaults_to_the_tensile_cutoff_and_removal(tmp_path: Path) -> None
     for bad in (-0.1, 0.6, float("nan")):
         with pytest.raises(ValueError, match="damping"):
             Scene(CU_ON_AL.particle, CU_ON_AL.target, dx=1e-6, time=4e-9, contact_damping=bad)
-    with pytest.raises(ValueError, match="wall"):
-        Scene(CU_ON_AL.particle, Wall(), dx=1e-6, time=4e-9, contact_damping=0.1)
+    # on a rigid wall the wall is damped; under a plate the base is not
+    on_wall = Scene(CU_ON_AL.particle, Wall(), dx=1e-6, time=4e-9, contact_damping=0.1).deck()
+    assert re.search(r"^fix +base all axisph/wall ylo \S+ damping 0.1$",
+                     on_wall, re.MULTILINE)
+    assert re.search(r"^fix +base all axisph/wall ylo \S+$", damped, re.MULTILINE)
 
 
 def test_unknown_material_is_named(tmp_path: Path, capsys) -> None:

@@ -43,7 +43,7 @@ compute ymin all reduce min y
 variable force equal 2*PI*c_fz
 variable vball equal vcm(ball,y)
 variable t equal time
-thermo_style custom step time v_force v_vball c_ymin f_sph[15]
+thermo_style custom step time v_force v_vball c_ymin f_sph[15] f_sph[10] f_sph[4]
 thermo_modify format float %.12g norm no
 thermo 2
 fix stop all halt 10 v_t > 4.6e-8 error continue
@@ -51,10 +51,11 @@ run 100000000
 """
 
 
-def bounce(tmp_path: Path, wall: bool) -> dict:
+def bounce(tmp_path: Path, wall: bool, damping: float = 0.0) -> dict:
     """An elastic Al sphere (ring-packed, R = 10 um, 0.5 um) at 10 m/s on the wall at z = 0
     (or on its mirror image: two spheres meeting on the plane z = 0); its lowest particles
-    start a tenth of a spacing before touching."""
+    start a tenth of a spacing before touching. ``damping``: that of the wall."""
+    tmp_path.mkdir(exist_ok=True)
     points = bodies.ring_sphere(RADIUS, DX)
     points[:, 1] += 0.6 * DX - points[:, 1].min()
     if not wall:
@@ -71,7 +72,8 @@ def bounce(tmp_path: Path, wall: bool) -> dict:
               for k, ((x, y), t) in enumerate(zip(points, types))]
     (tmp_path / "sphere.data").write_text("\n".join(lines) + "\n")
     text = BOUNCE.format(xhi=box[1], ylo=box[2], yhi=box[3], al=ELASTIC_AL,
-                         wall="fix wall all axisph/wall ylo 0.0" if wall else "",
+                         wall=(f"fix wall all axisph/wall ylo 0.0 damping {damping!r}"
+                               if wall else ""),
                          mirror="" if wall else "group lower type 2",
                          mirror_velocity="" if wall else "velocity lower set 0 10 0 units box")
     result = run_text(text, tmp_path)
@@ -83,6 +85,7 @@ def bounce(tmp_path: Path, wall: bool) -> dict:
             "duration": table["Time"][onset[-1]] - table["Time"][onset[0]],
             "lowest": table["c_ymin"].min(), "drift": table["f_sph[15]"][-1],
             "transient": np.abs(table["f_sph[15]"]).max(),
+            "heat": table["f_sph[10]"], "kinetic": table["f_sph[4]"][0],
             "output": result.output}
 
 
@@ -105,6 +108,24 @@ def test_sphere_bounces_off_the_wall_as_hertz_says(tmp_path: Path) -> None:
     assert abs(r["drift"]) < 1e-3 and r["transient"] < 1e-2
     assert "Fix axisph energy: change" in r["output"]
 
+
+
+def test_damped_wall_heats_by_the_work_of_its_forces(tmp_path: Path) -> None:
+    # the same bounce on a wall damped at 0.3 of critical: its heat is the kinetic energy
+    # its forces take (no work of another fix: the energy drift is that of the undamped
+    # wall), it never decreases and it is nothing before the contact; the contact itself
+    # lasts hundreds of the springs' periods, so that force, time and rebound stay close to
+    # those of the undamped wall while the springs' own ringing is damped
+    plain = bounce(tmp_path / "plain", wall=True)
+    damped = bounce(tmp_path / "damped", wall=True, damping=0.3)
+    heat = damped["heat"]
+    assert np.all(plain["heat"] == 0.0) and heat[0] == 0.0
+    assert np.all(np.diff(heat) >= 0.0)
+    assert 1e-4 * damped["kinetic"] < heat[-1] < 0.02 * damped["kinetic"]
+    assert abs(damped["drift"]) < 1e-3 and damped["transient"] < 1e-2
+    assert abs(damped["force_max"] / plain["force_max"] - 1.0) < 0.02
+    assert abs(damped["duration"] / plain["duration"] - 1.0) < 0.02
+    assert plain["restitution"] - 0.02 < damped["restitution"] <= plain["restitution"]
 
 RESTING = preamble(0.5e-6, (0, 20, 0, 10), skin=0.1e-6, check=True) + f"""
 fix sph all axisph axisymmetric 0.5e-6

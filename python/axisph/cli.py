@@ -65,8 +65,8 @@ def _impact_parser(sub: argparse._SubParsersAction) -> None:
                         "the axis: docs/stability.md)")
     p.add_argument("--contact-damping", type=float, default=0.0,
                    help="share of critical damping of the penalty contact between the bodies "
-                        "(0 to 0.5, default 0; 0.1 takes the ringing of the first rows at the "
-                        "contact to a tenth: docs/stability.md)")
+                        "or with the rigid wall (0 to 0.5, default 0; 0.1 takes the ringing of "
+                        "the first rows at the contact to a tenth: docs/stability.md)")
     p.add_argument("--pair-style", default="", help="extra pair_style axisph keywords")
     p.add_argument("--fix", default="", help="extra fix axisph keywords")
     p.add_argument("--np", type=int, default=1, help="MPI ranks")

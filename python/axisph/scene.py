@@ -144,8 +144,9 @@ class Scene:
     contact stiffness``); above about 1000 m/s the default 1 can let the bodies pass through
     each other on the axis (docs/stability.md); 2 keeps Al and Ti apart at 1000 m/s.
     ``contact_damping``: the share of critical damping of the penalty contact between the
-    two bodies (``pair_coeff 1 2 contact damping``, 0 to 0.5, default 0; a rigid wall is
-    not damped): 0.1 takes the ringing of the first rows at the contact to a tenth.
+    two bodies (``pair_coeff 1 2 contact damping``, 0 to 0.5, default 0), or of the rigid
+    wall the particle hits (``fix axisph/wall ... damping``): 0.1 takes the ringing of the
+    first rows at the contact to a tenth. The base under a plate is not damped.
     """
 
     particle: Particle
@@ -181,9 +182,6 @@ class Scene:
         if not 0.0 <= self.contact_damping <= 0.5:
             raise ValueError(f"the contact damping must be in [0, 0.5], got "
                              f"{self.contact_damping!r}")
-        if self.contact_damping and isinstance(self.target, Wall):
-            raise ValueError("the contact damping acts between two bodies; a rigid wall is "
-                             "not damped")
         if self.tension not in ("cutoff", "none"):
             raise ValueError(f"tension must be cutoff or none, got {self.tension!r}")
         if self.outside not in ("remove", "stop"):
@@ -296,7 +294,7 @@ balance     1.0 rcb
 fix         balance all balance 200 1.1 rcb
 # the rigid frictionless base under the plate (for the particle too, should it get
 # through), or the wall the particle hits
-fix         base all axisph/wall ylo {wall_at}
+fix         base all axisph/wall ylo {wall_at}{wall_damping}
 
 compute     state all property/atom d_temp d_epsp
 compute     tmax all reduce max c_state[1]
@@ -404,6 +402,8 @@ def _deck(scene: Scene) -> str:
         target_temperature=target_temperature, wall_at=wall_at,
         nthermo=steps_per_line, outside=scene.outside, stiffness=scene.contact_stiffness,
         damping=f" damping {scene.contact_damping!r}" if scene.contact_damping else "",
+        wall_damping=(f" damping {scene.contact_damping!r}"
+                      if scene.contact_damping and not plate else ""),
         lost=" lost ignore" if scene.outside == "remove" else "")
 
 

@@ -6,11 +6,6 @@
 
 using namespace LAMMPS_NS::Axisph;
 
-// above this share of the critical damping the coupled contact layers need a shorter step
-// than the springs' limit gives (two Al blocks meeting at 20 m/s gain 2 % of their kinetic
-// energy with 0.7 and 47 % with 1)
-static constexpr double MAX_DAMPING = 0.5;
-
 void ContactPenalty::coeffs_to_local()
 {
   unpack({&scale, &mu, &zeta});

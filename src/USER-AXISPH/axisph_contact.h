@@ -15,6 +15,19 @@
 namespace LAMMPS_NS {
 namespace Axisph {
 
+// the largest share of the critical damping of a penalty contact (between bodies or with a
+// wall): above it the coupled contact layers need a shorter step than the springs' limit
+// gives (two Al blocks meeting at 20 m/s gain 2 % of their kinetic energy with 0.7 and
+// 47 % with 1)
+inline constexpr double MAX_DAMPING = 0.5;
+
+// the contact step of an undamped spring shrinks by this factor with the damping zeta (the
+// stability bound of the damped oscillator under the integration of fix axisph)
+inline double damped_step_factor(double zeta)
+{
+  return sqrt(1.0 + zeta * zeta) - zeta;
+}
+
 // the contact between two bodies: the force between their particles and whether heat
 // crosses the interface only where they touch
 class ContactForce : public SubModel {
@@ -117,9 +130,7 @@ class ContactPenalty : public ContactForce {
   {
     return 2.0 * zeta * sqrt(kappa * rho0) / fabs(slope);
   }
-  // the contact step of an undamped layer shrinks by this factor with the damping (the
-  // stability bound of the damped oscillator under the integration of fix axisph)
-  double step_factor() const { return sqrt(1.0 + zeta * zeta) - zeta; }
+  double step_factor() const { return damped_step_factor(zeta); }
 
  protected:
   void coeffs_to_local() override;
@@ -139,7 +150,9 @@ class ContactPenalty : public ContactForce {
 // pressure of an approach delta is M delta / D, as between two bodies. Closer than
 // d0 = D / 4 a barrier kappa V psi'(D/2)^2 d0^2 B(d / d0), B(x) = -(1 - x)^2 ln x, adds
 // to it (B, B' and B'' vanish at x = 1 and B grows without bound as x -> 0), so that no
-// finite energy takes a particle's centre to the plane.
+// finite energy takes a particle's centre to the plane. Optional damping of the overlap rate, as between
+// bodies: kappa psi becomes kappa psi + c dpsi/dt (not below 0), c = 2 zeta sqrt(kappa rho0)
+// / |psi'(D/2)|, the share zeta of the critical damping of the particle on its spring.
 class WallPenalty {
  public:
   void calibrate(const CubicSpline2D &kernel_of_pair, double spacing, double s)
@@ -159,15 +172,16 @@ class WallPenalty {
 
   // energy, normal force and squared frequency bound of a particle of reference volume v,
   // longitudinal modulus m and density rho at distance dist > 0 from the plane
+  // (and the overlap psi with its slope d psi / d dist, for the damping)
   struct Contact {
-    double energy, force, omega2;
+    double energy, force, omega2, psi, slope;
   };
   Contact contact(double dist, double v, double m, double rho) const
   {
     double dpsi = 0.0;
     const double psi = overlap(dist, dpsi);
     const double k = kappa(m) * v;
-    Contact c{0.5 * k * psi * psi, -k * psi * dpsi, omega2(m, rho)};
+    Contact c{0.5 * k * psi * psi, -k * psi * dpsi, omega2(m, rho), psi, dpsi};
     const double d0 = barrier_start();
     if (dist < d0) {
       const double x = dist / d0, lx = log(x), u = 1.0 - x;
@@ -190,6 +204,11 @@ class WallPenalty {
     return phi(dist, dpsi) - phi_touch;
   }
   double kappa(double m) const { return scale * m / (d * d * slope_touch * slope_touch); }
+  // c of a particle of longitudinal modulus m and reference density rho0 at damping zeta
+  double damping_coeff(double zeta, double m, double rho0) const
+  {
+    return 2.0 * zeta * sqrt(kappa(m) * rho0) / fabs(slope_touch);
+  }
   // squared frequency bound of a touching particle of density rho
   double omega2(double m, double rho) const { return 2.0 * scale * m / (rho * d * d); }
 

@@ -517,6 +517,12 @@ void FixAxisph::attach(const std::vector<Material> *materials, Axisph::Conductio
   damped = damped_contact;
 }
 
+void FixAxisph::request_damping()
+{
+  if (!damped) nmax_step = 0;
+  damped = true;
+}
+
 /* ----------------------------------------------------------------------
    the integration and the material models take F = m a and energies in
    the units of the pair coefficients: no conversion factors
@@ -997,9 +1003,9 @@ void FixAxisph::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   the damping heat of the step: pair axisph gives each particle's
-   dissipation from the velocities before the kick (T_DAMPING, never
-   negative); the work of the damping forces over the kick, with the mean
+   the damping heat of the step: pair axisph and the damped walls give each
+   particle's dissipation from the velocities before the kick (T_DAMPING,
+   never negative); the work of the damping forces over the kick, with the mean
    of the velocities before and after it, is what the kinetic energy loses,
    and its share of the given heat scales each particle's heat, so that the
    heat is that work exactly (0 if the forces did no negative work)

@@ -85,8 +85,11 @@ class FixAxisph : public Fix {
   double **strain_rate() const { return strain; }
   double **step_terms() const { return terms; }
   double **pair_force() const { return fpair; }
-  // the damping part of the contact forces of pair axisph (owned atoms)
+  // the damping part of the contact forces of pair axisph and of the walls (owned atoms),
+  // present while some contact is damped; a damped wall asks for it at each init
   double **damping_force() const { return fdamp; }
+  bool damping_on() const { return damped; }
+  void request_damping();
   double *shepard_sum() const { return wtilde; }
   double *body_shepard_sum() const { return wbody; }
   double *viscosity_switch() const { return fswitch; }

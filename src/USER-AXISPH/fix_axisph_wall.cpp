@@ -2,7 +2,7 @@
    axisph - axisymmetric SPH for LAMMPS
 
    Rigid frictionless plane walls in penalty contact with the particles of
-   fix axisph (Axisph::WallPenalty).
+   fix axisph (Axisph::WallPenalty), optionally damped.
 ------------------------------------------------------------------------- */
 
 #include "fix_axisph_wall.h"
@@ -17,6 +17,7 @@
 
 #include "axisph_material.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -28,11 +29,12 @@ static const char *const FACES[] = {"xhi", "ylo", "yhi", "xlo"};
 enum { XHI, YLO, YHI, XLO };
 
 /* ----------------------------------------------------------------------
-   fix ID group axisph/wall face coord [face coord ...] [stiffness s]
+   fix ID group axisph/wall face coord [face coord ...] [stiffness s] [damping zeta]
 ------------------------------------------------------------------------- */
 
 FixAxisphWall::FixAxisphWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), stiffness(1.0), fix(nullptr), energy(0.0), forces{0.0, 0.0, 0.0, 0.0}
+    Fix(lmp, narg, arg), stiffness(1.0), damping(0.0), fix(nullptr), energy(0.0),
+    forces{0.0, 0.0, 0.0, 0.0}
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -51,8 +53,15 @@ FixAxisphWall::FixAxisphWall(LAMMPS *lmp, int narg, char **arg) :
       stiffness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(stiffness > 0.0) || !std::isfinite(stiffness))
         error->all(FLERR, "Fix axisph/wall: stiffness must be > 0, got {}", arg[iarg + 1]);
+    } else if (key == "damping") {
+      damping = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(damping >= 0.0 && damping <= Axisph::MAX_DAMPING))
+        error->all(FLERR, "Fix axisph/wall: damping must be in [0,{}], got {}",
+                   Axisph::MAX_DAMPING, arg[iarg + 1]);
     } else {
-      error->all(FLERR, "Unknown fix axisph/wall keyword: {} (faces xlo xhi ylo yhi, stiffness)",
+      error->all(FLERR,
+                 "Unknown fix axisph/wall keyword: {} (faces xlo xhi ylo yhi, stiffness, "
+                 "damping)",
                  key);
     }
     iarg += 2;
@@ -99,6 +108,7 @@ void FixAxisphWall::init()
   Axisph::CubicSpline2D kernel;
   kernel.set(fix->smoothing_length());
   wall.calibrate(kernel, fix->spacing(), stiffness);
+  if (damping > 0.0) fix->request_damping();
 }
 
 /* ----------------------------------------------------------------------
@@ -144,7 +154,13 @@ double FixAxisphWall::position(const Plane &p) const
 /* ----------------------------------------------------------------------
    the normal force of each wall on each atom in reach (penalty and
    barrier, Axisph::WallPenalty), its energy, and the squared frequency of
-   its spring into fix axisph's time step
+   its spring into fix axisph's time step (shortened by the damping);
+   with damping, the penalty's kappa psi becomes kappa psi + c dpsi/dt, not
+   below 0, with dpsi/dt = psi' v_n: its part of the force is dissipative
+   and internal to the scene, so it joins pair axisph's force and its
+   damping force in fix axisph (the heat equals its work over the kick, not
+   a work of another fix), with the dissipation (kappa psi + c dpsi/dt -
+   kappa psi) V dpsi/dt >= 0 per unit mass as T_DAMPING
 ------------------------------------------------------------------------- */
 
 void FixAxisphWall::post_force(int)
@@ -157,7 +173,10 @@ void FixAxisphWall::post_force(int)
   const int *type = atom->type;
   const int *mask = atom->mask;
   double **terms = fix->step_terms();
+  double **fpair = fix->pair_force();
+  double **fdamp = fix->damping_force();
   const std::vector<Axisph::Material> &mat = *fix->materials();
+  const double step_factor = Axisph::damped_step_factor(damping);
 
   energy = 0.0;
   for (double &force : forces) force = 0.0;
@@ -178,11 +197,25 @@ void FixAxisphWall::post_force(int)
                    atom->tag[i], FACES[p.face], c, dim ? "y" : "x", x[i][dim], v[i][dim],
                    update->ntimestep, fix->acoustic_factor());
       const Axisph::Material &m = mat[type[i]];
-      const auto contact = wall.contact(dist, rmass[i] / m.rho0, m.modulus(), rho[i]);
+      const double volume = rmass[i] / m.rho0;
+      const auto contact = wall.contact(dist, volume, m.modulus(), rho[i]);
       f[i][dim] += sign * contact.force;
       forces[n] += contact.force;
       energy += contact.energy;
-      terms[i][FixAxisph::T_CONTACT_STIFFNESS] += contact.omega2;
+      if (damping > 0.0 && contact.psi > 0.0) {
+        const double kpsi = wall.kappa(m.modulus()) * contact.psi;
+        const double rate = contact.slope * sign * v[i][dim];
+        const double c = wall.damping_coeff(damping, m.modulus(), m.rho0);
+        const double extra = std::max(kpsi + c * rate, 0.0) - kpsi;
+        const double fd = -extra * volume * contact.slope;
+        f[i][dim] += sign * fd;
+        fpair[i][dim] += sign * fd;
+        fdamp[i][dim] += sign * fd;
+        forces[n] += fd;
+        terms[i][FixAxisph::T_DAMPING] += extra * volume * rate / rmass[i];
+      }
+      terms[i][FixAxisph::T_CONTACT_STIFFNESS] +=
+          contact.omega2 / (step_factor * step_factor);
     }
   }
 }

@@ -41,7 +41,7 @@ class FixAxisphWall : public Fix {
     double coord;
   };
   std::vector<Plane> planes;
-  double stiffness;
+  double stiffness, damping;
   FixAxisph *fix;
   Axisph::WallPenalty wall;
   double energy, forces[4];

@@ -2076,9 +2076,9 @@ void PairAxisph::finish_forces()
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
     term[FixAxisph::T_DAMPING] = any_damping ? sum[SUM_DAMP] * rr : 0.0;
-    if (any_damping) {
-      fix->damping_force()[i][0] = damp_force[2 * i];
-      fix->damping_force()[i][1] = damp_force[2 * i + 1];
+    if (fix->damping_on()) {
+      fix->damping_force()[i][0] = any_damping ? damp_force[2 * i] : 0.0;
+      fix->damping_force()[i][1] = any_damping ? damp_force[2 * i + 1] : 0.0;
     }
 
     const double az = sum[SUM_FZ] * rr;
