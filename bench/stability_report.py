@@ -2,6 +2,7 @@
 
 Reads docs/data/stability_map.json (bench/stability_map.py),
 docs/data/axis_stagnation.json (bench/axis_stagnation.py),
+docs/data/axis_heat.json (bench/axis_heat.py),
 docs/data/stiff_conduction.json (bench/stiff_conduction.py) and
 docs/data/tensile.json (bench/tensile_study.py); counts the bad-input cases of
 tests/test_errors.py.
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 
 from common import DATA, DOCS, ROOT
@@ -262,6 +264,57 @@ def damped_remark(rings, change) -> str:
         for z in zetas)
 
 
+def axis_heat_section(data):
+    """Where the heat of the axis column comes from (bench/axis_heat.py)."""
+    if data is None:
+        return ["(run `python bench/axis_heat.py`)", ""]
+    lines = [
+        (f"Produced by `{data['command']}`: examples/stability-map/in.map with the contact "
+         f"damped at {data['damping']:g} of critical, {1e9 * data['tend']:g} ns after contact; "
+         "the Al particles within 1 um of the lowest Al particle of the axis column (r < 1 um) "
+         "and of a ring further out (3 < r < 5 um): the median rise of their temperature over "
+         "the start (473 K), the median heat of the artificial viscosity as a temperature "
+         "(qvisc / c_v), the share of the viscosity in the heat of the region (sum of qvisc / "
+         "c_v over the sum of the rises) and the median equivalent plastic strain."),
+        "",
+        ("| level | v (m/s) | at (ns) | region | particles | T rise (K) | viscous heat (K) | "
+         "viscous share | eps_p |"),
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for run in data["runs"]:
+        when = f"{run['t_ns']:.1f}" + (" (stopped)" if run.get("stopped") else "")
+        for name, r in run["regions"].items():
+            lines.append(f"| {run['level']} | {run['speed']:g} | {when} | {name} | "
+                         f"{r['particles']} | "
+                         f"{r['rise_K']:.0f} | {r['viscous_K']:.0f} | "
+                         f"{r['viscous_share']:.2f} | {r['epsp']:.2f} |")
+    shares = [r["viscous_share"] for run in data["runs"] for r in run["regions"].values()]
+    stops = []
+    for run in data["runs"]:
+        found = re.search(r"Fix axisph: (.*?\))", run.get("stopped", ""))
+        if found:
+            stops.append(f"level {run['level']} at {run['speed']:g} m/s stopped ({found.group(1)}; "
+                         "the table shows its last frame before the stop)")
+
+    def medians(speed: float, region: str) -> str:
+        rows = sorted((run["level"], run["regions"][region]) for run in data["runs"]
+                      if run["speed"] == speed)
+        return (", ".join(f"{r['viscous_K'] / r['rise_K']:.2f}" for _, r in rows)
+                + f" at levels {', '.join(str(lv) for lv, _ in rows)}")
+
+    axis, ring = list(data["runs"][0]["regions"])
+    lines += ["", (f"Findings: the heat of the artificial viscosity summed over these Al "
+                   f"particles next to the interface is {min(shares):.2f}-{max(shares):.2f} "
+                   "times their summed temperature rise (the rest of the heating, plastic "
+                   "work and compression, is offset by the cooling of the release), more "
+                   "than the ratio of the medians: the hottest particles have the largest "
+                   "viscous share. At 550 m/s the median viscous heat over the median rise is "
+                   f"{medians(550.0, ring)} in the ring, falling with the spacing, but "
+                   f"{medians(550.0, axis)} on the axis, where it falls more slowly.")
+              + "".join(f" The run at {s}." for s in stops), ""]
+    return lines
+
+
 def plate_section(data):
     """The elastic plate impact with each setting of the variants: the stress next to the
     axis."""
@@ -498,7 +551,7 @@ def main() -> None:
     lines = [
         "# Stability on stiff and extreme cases",
         "",
-        ("Regenerate this page with the four studies below (each writes its data file) "
+        ("Regenerate this page with the studies below (each writes its data file) "
          "and then `python bench/stability_report.py`."),
         "",
         "## Stability map",
@@ -507,6 +560,8 @@ def main() -> None:
     lines += map_section(load("stability_map.json"))
     lines += ["## The axis column at the centre of the impact", ""]
     lines += axis_section(load("axis_stagnation.json"))
+    lines += ["### Where the heat next to the interface comes from", ""]
+    lines += axis_heat_section(load("axis_heat.json"))
     lines += ["## Stiff conduction: sub-cycling and RKL2 super time steps", ""]
     lines += stiff_section(load("stiff_conduction.json"))
     lines += ["## Tensile instability", ""]

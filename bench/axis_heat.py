@@ -1,0 +1,89 @@
+"""Where the heat of the particle's axis column comes from: the Al particles of the axis
+column at the interface against those of a ring further out, their heating and the part
+of it the artificial viscosity gave, at three speeds.
+
+    python bench/axis_heat.py [--speeds 550 1000 1500] [--levels 2] [--tend 3e-9]
+                              [--damping 0.1]
+
+examples/stability-map/in.map (Al on Ti, at each level, the map's defaults, the contact damped at
+--damping of critical so that the faster runs do not stop) to --tend after contact. At the
+end: the axis column (Al within 1 um of the axis and of the lowest Al particle there) and
+the ring (Al at r = 3-5 um within 1 um of the lowest Al particle there): the median rise of
+the temperature over the start (473.15 K), the median heat of the viscosity as a
+temperature (qvisc / c_v), the share of the viscosity in the heat of the region (the sum of
+qvisc / c_v over the sum of the rises), and the median equivalent plastic strain. Writes
+docs/data/axis_heat.json (shown on docs/stability.md by bench/stability_report.py).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from axisph.dump import read_dump
+from axisph.runner import run_lammps
+from common import DATA, EXAMPLES, checked, head_commit
+
+DECK = EXAMPLES / "stability-map" / "in.map"
+START, CV = 473.15, 880.0    # the particle's start temperature and specific heat (in.map)
+BAND = 1e-6
+REGIONS = {"axis column (r < 1 um)": (0.0, 1e-6), "ring (3 < r < 5 um)": (3e-6, 5e-6)}
+
+
+def region_row(frame, rlo: float, rhi: float) -> dict:
+    x, y = frame["x"], frame["y"]
+    near = (frame["type"] == 1) & (x >= rlo) & (x < rhi)
+    sel = near & (y < y[near].min() + BAND)
+    rise = frame["d_temp"][sel] - START
+    viscous = frame["d_qvisc"][sel] / CV
+    return {"particles": int(sel.sum()), "rise_K": float(np.median(rise)),
+            "viscous_K": float(np.median(viscous)),
+            "viscous_share": float(np.sum(viscous) / np.sum(rise)),
+            "epsp": float(np.median(frame["d_epsp"][sel]))}
+
+
+def run(speed: float, level: int, tend: float, damping: float) -> dict:
+    """The regions at the end, or at the last frame before the run stopped (its error line
+    kept)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        result = run_lammps(DECK, cwd=Path(tmp), timeout=None, variables={
+            "v": speed, "level": level, "tend": tend, "tdump": 0.5e-9, "cdamp": damping,
+            "dump": "map.dump"})
+        frames = read_dump(Path(tmp) / "map.dump") if (Path(tmp) / "map.dump").exists() else []
+        if len(frames) < 2:
+            checked(result)
+            raise SystemExit(f"{speed:g} m/s, level {level}: no frame after the contact")
+        frame = frames[-1]
+    stop = next((ln for ln in (result.error or "").splitlines() if ln.startswith("ERROR")), "")
+    return {"speed": speed, "level": level, "t_ns": 1e9 * frame.time,
+            "stopped": stop if not result.ok else "",
+            "regions": {name: region_row(frame, *span) for name, span in REGIONS.items()}}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--speeds", type=float, nargs="+", default=[550.0, 1000.0, 1500.0])
+    parser.add_argument("--levels", type=int, nargs="+", default=[2])
+    parser.add_argument("--tend", type=float, default=3e-9)
+    parser.add_argument("--damping", type=float, default=0.1)
+    args = parser.parse_args()
+    command = ("python bench/axis_heat.py --speeds " + " ".join(f"{s:g}" for s in args.speeds)
+               + " --levels " + " ".join(map(str, args.levels))
+               + f" --tend {args.tend:g} --damping {args.damping:g}")
+    runs = []
+    for level in args.levels:
+        for speed in args.speeds:
+            runs.append(run(speed, level, args.tend, args.damping))
+            for name, r in runs[-1]["regions"].items():
+                print(f"level {level} {speed:g} m/s {name}: rise {r['rise_K']:.0f} K, "
+                      f"viscous {r['viscous_K']:.0f} K, share {r['viscous_share']:.2f}, eps_p {r['epsp']:.2f}", flush=True)
+    (DATA / "axis_heat.json").write_text(json.dumps(
+        {"command": command, "commit": head_commit(), "damping": args.damping,
+         "tend": args.tend, "runs": runs}, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
