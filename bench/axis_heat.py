@@ -3,10 +3,12 @@ column at the interface against those of a ring further out, their heating and t
 of it the artificial viscosity gave, at three speeds.
 
     python bench/axis_heat.py [--speeds 550 1000 1500] [--levels 2] [--tend 3e-9]
-                              [--damping 0.1]
+                              [--contacts 1:0.1]
 
-examples/stability-map/in.map (Al on Ti, at each level, the map's defaults, the contact damped at
---damping of critical so that the faster runs do not stop) to --tend after contact. At the
+examples/stability-map/in.map (Al on Ti, at each level, the map's defaults) to --tend after
+contact, with each contact of --contacts (STIFFNESS:DAMPING, in.map's cstiff and cdamp; the
+default damps the contact at 0.1 of critical, which lets the faster runs at level 2 go on);
+a run that stops is shown at its last frame. At the
 end: the axis column (Al within 1 um of the axis and of the lowest Al particle there) and
 the ring (Al at r = 3-5 um within 1 um of the lowest Al particle there): the median rise of
 the temperature over the start (473.15 K), the median heat of the viscosity as a
@@ -45,12 +47,13 @@ def region_row(frame, rlo: float, rhi: float) -> dict:
             "epsp": float(np.median(frame["d_epsp"][sel]))}
 
 
-def run(speed: float, level: int, tend: float, damping: float) -> dict:
+def run(speed: float, level: int, tend: float, stiffness: float, damping: float) -> dict:
     """The regions at the end, or at the last frame before the run stopped (its error line
     kept)."""
     with tempfile.TemporaryDirectory() as tmp:
         result = run_lammps(DECK, cwd=Path(tmp), timeout=None, variables={
-            "v": speed, "level": level, "tend": tend, "tdump": 0.5e-9, "cdamp": damping,
+            "v": speed, "level": level, "tend": tend, "tdump": 0.5e-9, "cstiff": stiffness,
+            "cdamp": damping,
             "dump": "map.dump"})
         frames = read_dump(Path(tmp) / "map.dump") if (Path(tmp) / "map.dump").exists() else []
         if len(frames) < 2:
@@ -58,7 +61,8 @@ def run(speed: float, level: int, tend: float, damping: float) -> dict:
             raise SystemExit(f"{speed:g} m/s, level {level}: no frame after the contact")
         frame = frames[-1]
     stop = next((ln for ln in (result.error or "").splitlines() if ln.startswith("ERROR")), "")
-    return {"speed": speed, "level": level, "t_ns": 1e9 * frame.time,
+    return {"speed": speed, "level": level, "stiffness": stiffness, "damping": damping,
+            "t_ns": 1e9 * frame.time,
             "stopped": stop if not result.ok else "",
             "regions": {name: region_row(frame, *span) for name, span in REGIONS.items()}}
 
@@ -68,21 +72,29 @@ def main() -> None:
     parser.add_argument("--speeds", type=float, nargs="+", default=[550.0, 1000.0, 1500.0])
     parser.add_argument("--levels", type=int, nargs="+", default=[2])
     parser.add_argument("--tend", type=float, default=3e-9)
-    parser.add_argument("--damping", type=float, default=0.1)
+    parser.add_argument("--contacts", nargs="+", default=["1:0.1"])
     args = parser.parse_args()
     command = ("python bench/axis_heat.py --speeds " + " ".join(f"{s:g}" for s in args.speeds)
                + " --levels " + " ".join(map(str, args.levels))
-               + f" --tend {args.tend:g} --damping {args.damping:g}")
+               + f" --tend {args.tend:g} --contacts " + " ".join(args.contacts))
+    contacts = [tuple(float(v) for v in c.split(":")) for c in args.contacts]
     runs = []
     for level in args.levels:
         for speed in args.speeds:
-            runs.append(run(speed, level, args.tend, args.damping))
-            for name, r in runs[-1]["regions"].items():
-                print(f"level {level} {speed:g} m/s {name}: rise {r['rise_K']:.0f} K, "
-                      f"viscous {r['viscous_K']:.0f} K, share {r['viscous_share']:.2f}, eps_p {r['epsp']:.2f}", flush=True)
+            for stiffness, damping in contacts:
+                runs.append(run(speed, level, args.tend, stiffness, damping))
+                report(runs[-1])
     (DATA / "axis_heat.json").write_text(json.dumps(
-        {"command": command, "commit": head_commit(), "damping": args.damping,
-         "tend": args.tend, "runs": runs}, indent=1) + "\n")
+        {"command": command, "commit": head_commit(), "tend": args.tend, "runs": runs},
+        indent=1) + "\n")
+
+
+def report(run: dict) -> None:
+    for name, r in run["regions"].items():
+        print(f"level {run['level']} {run['speed']:g} m/s stiffness {run['stiffness']:g} "
+              f"damping {run['damping']:g} {name}: at {run['t_ns']:.1f} ns rise "
+              f"{r['rise_K']:.0f} K, viscous {r['viscous_K']:.0f} K, share "
+              f"{r['viscous_share']:.2f}, eps_p {r['epsp']:.2f}", flush=True)
 
 
 if __name__ == "__main__":

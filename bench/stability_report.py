@@ -264,27 +264,40 @@ def damped_remark(rings, change) -> str:
         for z in zetas)
 
 
+def held(runs) -> str:
+    """The settings that ran to the end at the speeds and levels where some stopped."""
+    stopped = {(r["level"], r["speed"]) for r in runs if r.get("stopped")}
+    through = [r for r in runs if (r["level"], r["speed"]) in stopped and not r.get("stopped")]
+    if not through:
+        return ""
+    return " (" + "; ".join(f"at level {r['level']} and {r['speed']:g} m/s the contact "
+                            f"{r['stiffness']:g}, {r['damping']:g} ran to "
+                            f"{r['t_ns']:.1f} ns" for r in through) + ")"
+
+
 def axis_heat_section(data):
     """Where the heat of the axis column comes from (bench/axis_heat.py)."""
     if data is None:
         return ["(run `python bench/axis_heat.py`)", ""]
     lines = [
-        (f"Produced by `{data['command']}`: examples/stability-map/in.map with the contact "
-         f"damped at {data['damping']:g} of critical, {1e9 * data['tend']:g} ns after contact; "
+        (f"Produced by `{data['command']}`: examples/stability-map/in.map with the contact's "
+         "stiffness and damping of each row (pair_coeff 1 2 contact stiffness S damping Z), "
+         f"{1e9 * data['tend']:g} ns after contact or the run's last frame before it stopped; "
          "the Al particles within 1 um of the lowest Al particle of the axis column (r < 1 um) "
          "and of a ring further out (3 < r < 5 um): the median rise of their temperature over "
          "the start (473 K), the median heat of the artificial viscosity as a temperature "
          "(qvisc / c_v), the share of the viscosity in the heat of the region (sum of qvisc / "
          "c_v over the sum of the rises) and the median equivalent plastic strain."),
         "",
-        ("| level | v (m/s) | at (ns) | region | particles | T rise (K) | viscous heat (K) | "
-         "viscous share | eps_p |"),
-        "|---|---|---|---|---|---|---|---|---|",
+        ("| level | v (m/s) | contact S, Z | at (ns) | region | particles | T rise (K) | "
+         "viscous heat (K) | viscous share | eps_p |"),
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for run in data["runs"]:
         when = f"{run['t_ns']:.1f}" + (" (stopped)" if run.get("stopped") else "")
+        contact = f"{run['stiffness']:g}, {run['damping']:g}"
         for name, r in run["regions"].items():
-            lines.append(f"| {run['level']} | {run['speed']:g} | {when} | {name} | "
+            lines.append(f"| {run['level']} | {run['speed']:g} | {contact} | {when} | {name} | "
                          f"{r['particles']} | "
                          f"{r['rise_K']:.0f} | {r['viscous_K']:.0f} | "
                          f"{r['viscous_share']:.2f} | {r['epsp']:.2f} |")
@@ -293,12 +306,15 @@ def axis_heat_section(data):
     for run in data["runs"]:
         found = re.search(r"Fix axisph: (.*?\))", run.get("stopped", ""))
         if found:
-            stops.append(f"level {run['level']} at {run['speed']:g} m/s stopped ({found.group(1)}; "
-                         "the table shows its last frame before the stop)")
+            stops.append(f"level {run['level']} at {run['speed']:g} m/s with the contact "
+                         f"{run['stiffness']:g}, {run['damping']:g} stopped ({found.group(1)})")
+
+    first = (data["runs"][0]["stiffness"], data["runs"][0]["damping"])
 
     def medians(speed: float, region: str) -> str:
         rows = sorted((run["level"], run["regions"][region]) for run in data["runs"]
-                      if run["speed"] == speed)
+                      if run["speed"] == speed
+                      and (run["stiffness"], run["damping"]) == first)
         return (", ".join(f"{r['viscous_K'] / r['rise_K']:.2f}" for _, r in rows)
                 + f" at levels {', '.join(str(lv) for lv, _ in rows)}")
 
@@ -308,10 +324,14 @@ def axis_heat_section(data):
                    "times their summed temperature rise (the rest of the heating, plastic "
                    "work and compression, is offset by the cooling of the release), more "
                    "than the ratio of the medians: the hottest particles have the largest "
-                   "viscous share. At 550 m/s the median viscous heat over the median rise is "
+                   f"viscous share. At 550 m/s (contact {first[0]:g}, {first[1]:g}) the median "
+                   "viscous heat over the median rise is "
                    f"{medians(550.0, ring)} in the ring, falling with the spacing, but "
                    f"{medians(550.0, axis)} on the axis, where it falls more slowly.")
-              + "".join(f" The run at {s}." for s in stops), ""]
+              + "".join(f" The run at {s}." for s in stops)
+              + (" A stiffer or damped contact that lets the runs at level 2 reach 40 ns "
+                 "(the map above) does not hold the bodies apart on the axis at the finer "
+                 "levels" + held(data["runs"]) + "." if stops else ""), ""]
     return lines
 
 
