@@ -142,7 +142,8 @@ class Scene:
     fragments that leave the box (their energy stays in the balance), "stop" stops the run.
     ``contact_stiffness``: the scale of the penalty contact's stiffness (``pair_coeff 1 2
     contact stiffness``); above about 1000 m/s the default 1 can let the bodies pass through
-    each other on the axis (docs/stability.md); 2 keeps Al and Ti apart at 1000 m/s.
+    each other on the axis (docs/stability.md); 2 keeps Al and Ti apart at 1000 m/s with
+    38 spacings across a 20 um particle, not with 75 or 100.
     ``contact_damping``: the share of critical damping of the penalty contact between the
     two bodies (``pair_coeff 1 2 contact damping``, 0 to 0.5, default 0), or of the rigid
     wall the particle hits (``fix axisph/wall ... damping``): 0.1 takes the ringing of the
