@@ -9,6 +9,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 from axisph import bodies, hertz
 from axisph.materials import load, pair_coeff_keywords
 from axisph.thermo import thermo_tables
@@ -51,7 +52,7 @@ run 100000000
 """
 
 
-def bounce(tmp_path: Path, wall: bool, damping: float = 0.0) -> dict:
+def bounce(tmp_path: Path, wall: bool, damping: float = 0.0, nprocs: int = 1) -> dict:
     """An elastic Al sphere (ring-packed, R = 10 um, 0.5 um) at 10 m/s on the wall at z = 0
     (or on its mirror image: two spheres meeting on the plane z = 0); its lowest particles
     start a tenth of a spacing before touching. ``damping``: that of the wall."""
@@ -76,7 +77,7 @@ def bounce(tmp_path: Path, wall: bool, damping: float = 0.0) -> dict:
                                if wall else ""),
                          mirror="" if wall else "group lower type 2",
                          mirror_velocity="" if wall else "velocity lower set 0 10 0 units box")
-    result = run_text(text, tmp_path)
+    result = run_text(text, tmp_path, nprocs=nprocs)
     assert result.returncode == 0, result.output[-2000:]
     table = thermo_tables(result.output)[-1]
     force = table["v_force"]
@@ -126,6 +127,16 @@ def test_damped_wall_heats_by_the_work_of_its_forces(tmp_path: Path) -> None:
     assert abs(damped["force_max"] / plain["force_max"] - 1.0) < 0.02
     assert abs(damped["duration"] / plain["duration"] - 1.0) < 0.02
     assert plain["restitution"] - 0.02 < damped["restitution"] <= plain["restitution"]
+
+
+def test_damped_wall_independent_of_ranks(tmp_path: Path) -> None:
+    # the wall's damping is per atom and needs no exchange: 2 ranks give the run of 1 to
+    # round-off (measured: 12 digits)
+    one = bounce(tmp_path / "one", wall=True, damping=0.3)
+    two = bounce(tmp_path / "two", wall=True, damping=0.3, nprocs=2)
+    for key in ("force_max", "restitution", "drift"):
+        assert two[key] == pytest.approx(one[key], rel=1e-8, abs=1e-12)
+    assert np.allclose(two["heat"], one["heat"], rtol=1e-8, atol=0.0)
 
 RESTING = preamble(0.5e-6, (0, 20, 0, 10), skin=0.1e-6, check=True) + f"""
 fix sph all axisph axisymmetric 0.5e-6

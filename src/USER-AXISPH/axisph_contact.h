@@ -150,9 +150,10 @@ class ContactPenalty : public ContactForce {
 // pressure of an approach delta is M delta / D, as between two bodies. Closer than
 // d0 = D / 4 a barrier kappa V psi'(D/2)^2 d0^2 B(d / d0), B(x) = -(1 - x)^2 ln x, adds
 // to it (B, B' and B'' vanish at x = 1 and B grows without bound as x -> 0), so that no
-// finite energy takes a particle's centre to the plane. Optional damping of the overlap rate, as between
-// bodies: kappa psi becomes kappa psi + c dpsi/dt (not below 0), c = 2 zeta sqrt(kappa rho0)
-// / |psi'(D/2)|, the share zeta of the critical damping of the particle on its spring.
+// finite energy takes a particle's centre to the plane. Optional damping of the overlap
+// rate, as between bodies: kappa psi becomes kappa psi + c dpsi/dt (not below 0), with
+// c = 2 zeta sqrt(kappa rho0) / |psi'(D/2)|, the share zeta of the critical damping of the
+// particle on its spring.
 class WallPenalty {
  public:
   void calibrate(const CubicSpline2D &kernel_of_pair, double spacing, double s)
