@@ -84,7 +84,8 @@ images (a particle's image at -r with -r_b sigma_b, the odd image of r sigma, an
 image -v_r of the radial velocity) make the force exact for uniform states and the strain
 rate exact for linear velocities up to the axis, but the force is then not the exact adjoint
 of the strain rate there (the adjoint of the odd image of r sigma has the even image of
-v_r). The error lives in the layer within the support of the axis; it is 2.15 % of the
+v_r; the even image of r sigma, which would make it the adjoint, does not keep a uniform
+state at rest next to the axis). The error lives in the layer within the support of the axis; it is 2.15 % of the
 ring's energy at 0.5 um, where the ring's inner edge lies within that support at the start,
 and about 0.2 % at 0.25 and 0.125 um. Test:
 `tests/test_contact_axis.py::test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step`

@@ -2,7 +2,7 @@
 
 Reads docs/data/stability_map.json (bench/stability_map.py),
 docs/data/axis_stagnation.json (bench/axis_stagnation.py),
-docs/data/axis_heat.json (bench/axis_heat.py),
+docs/data/axis_heat.json and axis_heat_variants.json (bench/axis_heat.py),
 docs/data/stiff_conduction.json (bench/stiff_conduction.py) and
 docs/data/tensile.json (bench/tensile_study.py); counts the bad-input cases of
 tests/test_errors.py.
@@ -335,6 +335,48 @@ def axis_heat_section(data):
     return lines
 
 
+def axis_variants_section(data):
+    """The same study at the finer levels with other pair styles (bench/axis_heat.py
+    --variants)."""
+    if data is None:
+        return []
+    runs = data["runs"]
+    lines = [
+        (f"The same at 1000 m/s at the finer levels with the pair styles of the variants above "
+         f"(`{data['command']}`): when each run stopped, and the heat next to the interface "
+         "(axis column, ring: median rise / median viscous heat in K) at its last frame."),
+        "",
+        "| level | pair style | contact S, Z | at (ns) | axis column (K) | ring (K) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for run in runs:
+        when = f"{run['t_ns']:.1f}" + (" (stopped)" if run.get("stopped") else "")
+        axis, ring = run["regions"].values()
+        lines.append(f"| {run['level']} | {run['variant']} | {run['stiffness']:g}, "
+                     f"{run['damping']:g} | {when} | {axis['rise_K']:.0f} / "
+                     f"{axis['viscous_K']:.0f} | {ring['rise_K']:.0f} / "
+                     f"{ring['viscous_K']:.0f} |")
+    stopped = sorted({r["variant"] for r in runs if r.get("stopped")})
+    through = sorted({r["variant"] for r in runs} - set(stopped))
+    lines += ["", ("Findings: " + (", ".join(stopped) if stopped else "none")
+                   + " stopped (the bodies pass through each other on the axis) at some of "
+                   "these levels; " + (", ".join(through) if through else "none")
+                   + f" ran the {1e9 * data['tend']:g} ns at each" + coolest(runs) + "."), ""]
+    return lines
+
+
+def coolest(runs) -> str:
+    """The run through of each level whose axis column warmed least."""
+    parts = []
+    for level in sorted({r["level"] for r in runs}):
+        done = [r for r in runs if r["level"] == level and not r.get("stopped")]
+        if done:
+            best = min(done, key=lambda r: next(iter(r["regions"].values()))["rise_K"])
+            rise = next(iter(best["regions"].values()))["rise_K"]
+            parts.append(f"{best['variant']} at level {level} ({rise:.0f} K)")
+    return ("; the coolest axis column among them: " + ", ".join(parts)) if parts else ""
+
+
 def plate_section(data):
     """The elastic plate impact with each setting of the variants: the stress next to the
     axis."""
@@ -582,6 +624,7 @@ def main() -> None:
     lines += axis_section(load("axis_stagnation.json"))
     lines += ["### Where the heat next to the interface comes from", ""]
     lines += axis_heat_section(load("axis_heat.json"))
+    lines += axis_variants_section(load("axis_heat_variants.json"))
     lines += ["## Stiff conduction: sub-cycling and RKL2 super time steps", ""]
     lines += stiff_section(load("stiff_conduction.json"))
     lines += ["## Tensile instability", ""]
