@@ -2,7 +2,8 @@
 
 Reads docs/data/stability_map.json (bench/stability_map.py),
 docs/data/axis_stagnation.json (bench/axis_stagnation.py),
-docs/data/axis_heat.json and axis_heat_variants.json (bench/axis_heat.py),
+docs/data/axis_heat.json, axis_heat_variants.json and axis_heat_variants_undamped.json
+(bench/axis_heat.py),
 docs/data/stiff_conduction.json (bench/stiff_conduction.py) and
 docs/data/tensile.json (bench/tensile_study.py); counts the bad-input cases of
 tests/test_errors.py.
@@ -343,7 +344,8 @@ def axis_variants_section(data):
     runs = data["runs"]
     lines = [
         (f"The same at 1000 m/s at the finer levels with the pair styles of the variants above "
-         f"(`{data['command']}`): when each run stopped, and the heat next to the interface "
+         f"and the contact of the rows (`{data['command']}`): when each run stopped, and the "
+         "heat next to the interface "
          "(axis column, ring: median rise / median viscous heat in K) at its last frame."),
         "",
         "| level | pair style | contact S, Z | at (ns) | axis column (K) | ring (K) |",
@@ -625,6 +627,7 @@ def main() -> None:
     lines += ["### Where the heat next to the interface comes from", ""]
     lines += axis_heat_section(load("axis_heat.json"))
     lines += axis_variants_section(load("axis_heat_variants.json"))
+    lines += axis_variants_section(load("axis_heat_variants_undamped.json"))
     lines += ["## Stiff conduction: sub-cycling and RKL2 super time steps", ""]
     lines += stiff_section(load("stiff_conduction.json"))
     lines += ["## Tensile instability", ""]
