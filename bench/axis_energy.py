@@ -45,11 +45,8 @@ DURATION_STEPS = 100    # at kappa1 = 0.3 and 0.5 um: 5 ns
 def drift(place: str, dx: float, kappa1: float) -> float:
     geometry, where = PLACES[place]
     steps = round(DURATION_STEPS * 0.3 / kappa1 * 0.5e-6 / dx)
-    text = COMPRESSED.format(geometry=geometry, kappa1=kappa1, steps=steps, material=MATERIAL,
-                             **where)
-    text = (text.replace("lattice sq 0.5e-6", f"lattice sq {dx!r}")
-            .replace(f"axisph {geometry} 0.5e-6", f"axisph {geometry} {dx!r}")
-            .replace("neighbor 0.1e-6", f"neighbor {dx / 5!r}"))
+    text = COMPRESSED.format(geometry=geometry, kappa1=kappa1, steps=steps, dx=repr(dx),
+                             skin=repr(dx / 5), material=MATERIAL, **where)
     with tempfile.TemporaryDirectory() as tmp:
         deck = Path(tmp) / "in.ring"
         deck.write_text(text)

@@ -486,14 +486,14 @@ dimension 2
 atom_style atomic
 boundary f f p
 atom_modify map array
-lattice sq 0.5e-6 origin 0.5 0.5 0.0
+lattice sq {dx} origin 0.5 0.5 0.0
 region box block {xlo} 30e-6 -15e-6 15e-6 -0.5 0.5 units box
 create_box 1 box
 region ball sphere {centre} 0 0 8e-6 units box
 create_atoms 1 region ball
-neighbor 0.1e-6 bin
+neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
-fix sph all axisph {geometry} 0.5e-6 energy 1 kappa1 {kappa1}
+fix sph all axisph {geometry} {dx} energy 1 kappa1 {kappa1}
 pair_style axisph viscosity monaghan 0 0 0.01
 pair_coeff 1 1 {material}
 region ring block {inner} {outer} -2e-6 2e-6 -0.5 0.5 units box
@@ -520,8 +520,8 @@ def test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step(
     material = "rho0 2700 cv 880 eos mie 73e9 2.0 shear 24.8e9 strength elastic"
     drift = {}
     for kappa1, steps in ((0.3, 100), (0.01875, 1600)):
-        deck = COMPRESSED.format(geometry=geometry, kappa1=kappa1, steps=steps,
-                                 material=material, **place)
+        deck = COMPRESSED.format(geometry=geometry, kappa1=kappa1, steps=steps, dx="0.5e-6",
+                                 skin="0.1e-6", material=material, **place)
         result = run_text(deck, tmp_path, name=f"in.{kappa1}")
         assert result.returncode == 0, result.output[-2000:]
         drift[kappa1] = thermo_tables(result.output)[-1]["f_sph[15]"][-1]

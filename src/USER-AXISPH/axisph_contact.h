@@ -173,16 +173,17 @@ class WallPenalty {
 
   // energy, normal force and squared frequency bound of a particle of reference volume v,
   // longitudinal modulus m and density rho at distance dist > 0 from the plane
-  // (and the overlap psi with its slope d psi / d dist, for the damping)
+  // (and, for the damping, the penalty's kappa psi and the slope d psi / d dist)
   struct Contact {
-    double energy, force, omega2, psi, slope;
+    double energy, force, omega2, kappa_psi, slope;
   };
   Contact contact(double dist, double v, double m, double rho) const
   {
     double dpsi = 0.0;
     const double psi = overlap(dist, dpsi);
-    const double k = kappa(m) * v;
-    Contact c{0.5 * k * psi * psi, -k * psi * dpsi, omega2(m, rho), psi, dpsi};
+    const double stiff = kappa(m);
+    const double k = stiff * v;
+    Contact c{0.5 * k * psi * psi, -k * psi * dpsi, omega2(m, rho), stiff * psi, dpsi};
     const double d0 = barrier_start();
     if (dist < d0) {
       const double x = dist / d0, lx = log(x), u = 1.0 - x;

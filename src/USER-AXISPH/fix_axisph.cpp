@@ -512,11 +512,11 @@ void FixAxisph::attach(const std::vector<Material> *materials, Axisph::Conductio
   conduction = cond;
   h = smoothing_length;
   mech = (*mat)[1].mechanical();
-  // a contact damped from now on: the step arrays grow again, with the damping forces
-  if (damped_contact && !damped) nmax_step = 0;
-  damped = damped_contact;
+  damped = false;
+  if (damped_contact) request_damping();
 }
 
+// a contact damped from now on: the step arrays grow again, with the damping forces
 void FixAxisph::request_damping()
 {
   if (!damped) nmax_step = 0;

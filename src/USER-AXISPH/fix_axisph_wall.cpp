@@ -108,7 +108,13 @@ void FixAxisphWall::init()
   Axisph::CubicSpline2D kernel;
   kernel.set(fix->smoothing_length());
   wall.calibrate(kernel, fix->spacing(), stiffness);
-  if (damping > 0.0) fix->request_damping();
+  damping_of.assign(atom->ntypes + 1, 0.0);
+  if (damping > 0.0) {
+    fix->request_damping();
+    const std::vector<Axisph::Material> &mat = *fix->materials();
+    for (int t = 1; t <= atom->ntypes; t++)
+      damping_of[t] = wall.damping_coeff(damping, mat[t].modulus(), mat[t].rho0);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -202,11 +208,10 @@ void FixAxisphWall::post_force(int)
       f[i][dim] += sign * contact.force;
       forces[n] += contact.force;
       energy += contact.energy;
-      if (damping > 0.0 && contact.psi > 0.0) {
-        const double kpsi = wall.kappa(m.modulus()) * contact.psi;
+      if (damping > 0.0 && contact.kappa_psi > 0.0) {
+        const double kpsi = contact.kappa_psi;
         const double rate = contact.slope * sign * v[i][dim];
-        const double c = wall.damping_coeff(damping, m.modulus(), m.rho0);
-        const double extra = std::max(kpsi + c * rate, 0.0) - kpsi;
+        const double extra = std::max(kpsi + damping_of[type[i]] * rate, 0.0) - kpsi;
         const double fd = -extra * volume * contact.slope;
         f[i][dim] += sign * fd;
         fpair[i][dim] += sign * fd;

@@ -44,6 +44,7 @@ class FixAxisphWall : public Fix {
   double stiffness, damping;
   FixAxisph *fix;
   Axisph::WallPenalty wall;
+  std::vector<double> damping_of;    // c of the damping of each atom type (with damping)
   double energy, forces[4];
 
   double position(const Plane &plane) const;

@@ -2059,6 +2059,9 @@ void PairAxisph::finish_forces()
   const double *srr = fix->stress_rr();
   double **terms = fix->step_terms();
   double **fpair = fix->pair_force();
+  // the damping forces, written while some contact or wall is damped (0 here without a
+  // damped contact between bodies; a damped wall adds its own)
+  double **fdamp = fix->damping_on() ? fix->damping_force() : nullptr;
   const int inum = packed.pairs().inum;
   const int *ilist = packed.pairs().ilist;
 
@@ -2076,9 +2079,9 @@ void PairAxisph::finish_forces()
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
     term[FixAxisph::T_DAMPING] = any_damping ? sum[SUM_DAMP] * rr : 0.0;
-    if (fix->damping_on()) {
-      fix->damping_force()[i][0] = any_damping ? damp_force[2 * i] : 0.0;
-      fix->damping_force()[i][1] = any_damping ? damp_force[2 * i + 1] : 0.0;
+    if (fdamp) {
+      fdamp[i][0] = any_damping ? damp_force[2 * i] : 0.0;
+      fdamp[i][1] = any_damping ? damp_force[2 * i + 1] : 0.0;
     }
 
     const double az = sum[SUM_FZ] * rr;
