@@ -27,20 +27,17 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from axis_stagnation import DECK, DEFAULT, PAIR_STYLE, VARIANTS
+from axis_stagnation import DECK, DEFAULT, PAIR_STYLE, VARIANTS, interface_band
 from axisph.dump import read_dump
 from axisph.runner import run_lammps
 from common import DATA, checked, head_commit
 
 START, CV = 473.15, 880.0    # the particle's start temperature and specific heat (in.map)
-BAND = 1e-6
 REGIONS = {"axis column (r < 1 um)": (0.0, 1e-6), "ring (3 < r < 5 um)": (3e-6, 5e-6)}
 
 
 def region_row(frame, rlo: float, rhi: float) -> dict:
-    x, y = frame["x"], frame["y"]
-    near = (frame["type"] == 1) & (x >= rlo) & (x < rhi)
-    sel = near & (y < y[near].min() + BAND)
+    sel = interface_band(frame, rlo, rhi)
     rise = frame["d_temp"][sel] - START
     viscous = frame["d_qvisc"][sel] / CV
     return {"particles": int(sel.sum()), "rise_K": float(np.median(rise)),

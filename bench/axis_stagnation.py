@@ -63,12 +63,18 @@ VARIANTS = {
 }
 
 
+def interface_band(frame, rlo: float, rhi: float) -> np.ndarray:
+    """The Al particles at rlo <= r < rhi within COLUMN of the lowest Al particle there."""
+    x, y = frame["x"], frame["y"]
+    near = (frame["type"] == AL) & (x >= rlo) & (x < rhi)
+    return near & (y < y[near].min() + COLUMN)
+
+
 def column_rows(dump: Path) -> list[dict]:
     rows = []
     for frame in read_dump(dump)[1:]:
-        x, y = frame["x"], frame["y"]
-        near = (frame["type"] == AL) & (x < COLUMN)
-        sel = near & (y < y[near].min() + COLUMN)
+        x = frame["x"]
+        sel = interface_band(frame, 0.0, COLUMN)
         temp = frame["d_temp"][sel]
         rows.append({
             "t_ns": 1e9 * frame.time,

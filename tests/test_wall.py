@@ -152,10 +152,13 @@ run 300
 """
 
 
-def test_body_resting_on_the_wall_stays_at_rest(tmp_path: Path) -> None:
+@pytest.mark.parametrize("damping", ["", " damping 0.3"])
+def test_body_resting_on_the_wall_stays_at_rest(tmp_path: Path, damping: str) -> None:
     # a plate whose lowest row touches the plane (centres half a spacing above it) feels
-    # no force: it stays at rest to round-off
-    result = run_text(RESTING, tmp_path)
+    # no force: it stays at rest to round-off; a damped wall, with no overlap to damp,
+    # adds nothing either
+    result = run_text(RESTING.replace("axisph/wall ylo 0.0", "axisph/wall ylo 0.0" + damping),
+                      tmp_path)
     assert result.returncode == 0, result.output[-2000:]
     table = thermo_tables(result.output)[-1]
     assert np.max(np.abs(table["c_vmax"])) < 1e-9
