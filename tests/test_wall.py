@@ -236,3 +236,13 @@ def test_restart_in_another_geometry_is_rejected(tmp_path: Path) -> None:
         result = run_text(read, tmp_path, name="in.read")
         assert result.returncode != 0
         assert expected in (result.error or ""), result.error
+
+
+def test_sneddon_sphere_tends_to_hertz_for_small_contacts() -> None:
+    """The exact indentation by a sphere approaches Hertz's paraboloid as a / R -> 0,
+    its deviation shrinking as (a / R)^2, and is softer than Hertz's at finite a / R."""
+    small, double = hertz.sneddon_ratio(0.01), hertz.sneddon_ratio(0.02)
+    assert abs(small - 1.0) < 1.0e-4
+    assert (double - 1.0) / (small - 1.0) == pytest.approx(4.0, rel=0.01)
+    assert hertz.sneddon_ratio(0.2) < 1.0
+

@@ -91,3 +91,17 @@ class Hertz:
         """Time during which the force is at least ``level`` of its largest value (0: the
         whole contact, 2.9432 delta_max / v)."""
         return duration_share(level) * self.delta_max / self.speed
+
+
+def sneddon_ratio(contact_ratio: float) -> float:
+    """The force of a rigid sphere of radius R indenting an elastic half-space with the
+    contact radius a = ``contact_ratio`` R (Sneddon's exact solution for the spherical
+    gap) over Hertz's force (the paraboloidal gap) at the same approach. With
+    ``A = ln((R + a) / (R - a))``: ``delta = a A / 2`` and
+    ``F = (E* / 2) ((a^2 + R^2) A - 2 a R)`` (Sneddon, Int. J. Eng. Sci. 3, 1965, 47);
+    the ratio tends to 1 as a / R -> 0, with a deviation of order (a / R)^2."""
+    a = contact_ratio
+    log = math.log((1.0 + a) / (1.0 - a))
+    delta = 0.5 * a * log
+    return 0.5 * ((1.0 + a * a) * log - 2.0 * a) / (4.0 / 3.0 * delta ** 1.5)
+
