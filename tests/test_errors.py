@@ -170,6 +170,8 @@ CASES.update({
     "second integrator on the motion group": (
         deck(fix="group left region box\nfix sph all axisph axisymmetric 0.4e-6 motion left\n"
                  "fix move left move linear 0 0 NULL\n"), "fix move (move) integrates"),
+    "deforming box": (deck(fix=FIX + "fix squeeze all deform 1 y scale 0.9\n"),
+                      "does not support fix squeeze (deform)"),
     "unknown heat scheme": (deck(fix="fix sph all axisph planar 0.4e-6 heat implicit\n"),
                             "heat must be explicit, subcycle or rkl2, got implicit"),
     "no step limit at all": (deck(coeffs="pair_coeff * * rho0 2700 cv 880\n"),

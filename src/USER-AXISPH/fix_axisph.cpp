@@ -536,11 +536,19 @@ void FixAxisph::check_units()
 }
 
 /* ----------------------------------------------------------------------
-   a second time integrator on atoms this fix moves would move them twice
+   a second time integrator on atoms this fix moves would move them twice;
+   fix deform moves them (remap x) or changes their velocities (remap v)
+   outside the integration, whose densities and strain rates follow the
+   atoms' own motion: a box compressed by 10 % left a lattice stress-free
 ------------------------------------------------------------------------- */
 
 void FixAxisph::check_integrators()
 {
+  for (auto *other : modify->get_fix_by_style("^deform"))
+    error->all(FLERR, "Fix axisph does not support fix {} ({}): the density and the strain "
+               "rates follow the atoms' own motion, which a deforming box bypasses; give the "
+               "bodies their velocities instead in a box that holds them", other->id,
+               other->style);
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   for (auto *other : modify->get_fix_list()) {
