@@ -451,9 +451,8 @@ def write_page(rows: list[dict], commands: list[str]) -> None:
         "force is 2 pi times the sum of the axial forces on the sphere's particles (per",
         "radian in axisymmetric mode), written every 5 steps. The plate, 25 um in radius",
         "and depth, rests on its two lowest rows (axial force held at zero); its finite",
-        "size and its elastic waves are part of the measured numbers: the compliance",
-        "beyond 25 um that a half-space would add is about 1 % of the approach at 10 m/s",
-        "and 2 % at 50 m/s, and the waves carry away a few per cent of the energy",
+        "size and its elastic waves are part of the measured numbers (a larger plate in",
+        "the findings above), and the waves carry away a few per cent of the energy",
         "(Hunter's estimate 1.04 (v/c)^0.6: 2 % at 10 m/s), which lowers e. The rigid",
         "wall is `fix axisph/wall ylo 0` (docs/fix_axisph_wall.rst); the sphere touches it",
         "when its lowest particles are half a spacing above the plane.",
@@ -510,9 +509,14 @@ def findings(rows: list[dict]) -> list[str]:
         cells = "; ".join(
             f"{r['dx'] * 1e6:g} um: F_max {r['force_max'] / r['force_hertz']:.4f} against "
             f"{b['force_max'] / b['force_hertz']:.4f}, t_c {r['duration'] / r['duration_hertz']:.4f}"
-            f" against {b['duration'] / b['duration_hertz']:.4f}" for r, b in larger)
-        out.append(f"- The plate's finite size: with a plate of {LARGE_PLATE * 1e6:g} um "
-                   f"instead of {PLATE * 1e6:g} um at 50 m/s ({cells}, of Hertz's).")
+            f" against {b['duration'] / b['duration_hertz']:.4f} of Hertz's, e "
+            f"{r['restitution']:.4f} against {b['restitution']:.4f}" for r, b in larger)
+        out.append(f"- The plate's finite size: a plate of {LARGE_PLATE * 1e6:g} um instead of "
+                   f"{PLATE * 1e6:g} um (radius and depth) at 50 m/s: {cells}. A larger plate "
+                   "does not bring the contact closer to Hertz's half-space: what its base "
+                   "and rim reflect back into the sphere within the contact (the elastic "
+                   "waves cross 25 um in 4 ns, the contact lasts 29 ns) is part of the "
+                   "measured contact at either size.")
     e = [r["restitution"] for r in rows]
     before = max(r["impulse_before_touch"] for r in rows)
     out.append(f"- Restitution {min(e):.3f} to {max(e):.4f} (lowest at 50 m/s, where the "
