@@ -504,6 +504,48 @@ run {steps}
 """
 
 
+SQUEEZE = """
+units si
+dimension 2
+atom_style atomic
+boundary f f p
+lattice sq 0.4e-6 origin 0.5 0.5 0
+region box block 0 8 0 8 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+neighbor 0.08e-6 bin
+fix sph all axisph {geometry} 0.4e-6 kappa1 {kappa1} energy 1
+pair_style axisph
+pair_coeff * * rho0 2700 cv 880 eos mie 73e9 2 shear 24.8e9
+velocity all ramp vy 100 -100 y 0 3.2e-6 units box
+thermo_style custom step f_sph[15]
+thermo_modify format float %.10g
+thermo {steps}
+run {steps}
+"""
+
+
+@pytest.mark.parametrize("geometry", ["planar", "axisymmetric"])
+def test_squeezed_block_keeps_its_energy_with_the_viscosity(tmp_path: Path,
+                                                           geometry: str) -> None:
+    # an elastic block of 8 x 8 particles squeezed from rest at +-100 m/s, every particle
+    # within the support of a free surface or the axis; the viscosity turns a third of the
+    # kinetic energy into heat within five steps. Over 0.45 ns the energy error is 0.54 %
+    # (planar) and 0.51 % (axisymmetric) of the kinetic energy at kappa1 0.3 and 0.035 %,
+    # 0.010 % at 0.03, with the kinetic energy of the mean velocity of each kick and the
+    # viscous heat over the kick; with the velocities after the kick and the heat of
+    # those before it, 8.1 % and 7.6 % at 0.3, falling only as the step (0.65 %, 0.58 %)
+    drift = {}
+    for kappa1, steps in ((0.3, 12), (0.03, 120)):
+        folder = tmp_path / f"k{kappa1}"
+        folder.mkdir()
+        result = run_text(SQUEEZE.format(geometry=geometry, kappa1=kappa1, steps=steps), folder)
+        assert result.returncode == 0, result.output[-2000:]
+        drift[kappa1] = abs(thermo_tables(result.output)[-1]["f_sph[15]"][-1])
+    assert drift[0.3] < 0.01
+    assert drift[0.03] < drift[0.3] / 12.0
+
+
 @pytest.mark.parametrize("geometry", ["planar", "axisymmetric"])
 def test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step(
         tmp_path: Path, geometry: str) -> None:

@@ -219,8 +219,8 @@ def test_vtu_export_holds_the_dump(tmp_path: Path) -> None:
 
 
 def test_error_stop_is_reported_with_its_drift(tmp_path: Path) -> None:
-    # a watchdog tolerance below the contact's own energy error at this coarse spacing (0.8 %
-    # over the run, 0.3 % at its start) stops the contact run: the summary names the error,
+    # a watchdog tolerance below the contact's own energy error at this coarse spacing (0.6 %
+    # over the run, 0.26 % at 2.5 ns) stops the contact run: the summary names the error,
     # the time it stopped at, and the drift of the last thermo row before it
     scene = Scene(Particle("Cu", diameter=10e-6, velocity=600.0), Plate("6061"), dx=1e-6,
                   time=4e-9, fix_keywords="energy 5e-3")

@@ -171,7 +171,8 @@ FixAxisph::FixAxisph(LAMMPS *lmp, int narg, char **arg) :
   checksum_due = false;
   checksum_file = 0;
   energy0 = work_other = kinetic_max = energy_scale = drift = 0.0;
-  drift_step = -1;
+  kinetic_kick = kick_heat = kick_work = 0.0;
+  drift_step = kinetic_kick_step = -1;
   energies_step = -1;
   dt_set = speed_start = 0.0;
   idx_rho = idx_temp = idx_szz = idx_srr = idx_szr = idx_epsp = idx_epsdotp = -1;
@@ -489,6 +490,9 @@ void FixAxisph::init()
   if (update->whichflag == 2)
     error->all(FLERR, "Fix axisph does not support minimize: an SPH body has no potential "
                "energy to minimise; use run (the state starts at zero pressure)");
+  // a run measures its kinetic energy from the velocities as they are until its first
+  // kick (a velocity command may have set them since the last one)
+  kinetic_kick_step = -1;
   if (!force->pair_match("axisph", 1) || !mat)
     error->all(FLERR, "Fix axisph requires pair_style axisph");
   if (group->count(igroup) != atom->natoms)
@@ -958,7 +962,14 @@ void FixAxisph::advance_state()
 /* ----------------------------------------------------------------------
    the kick v += dt f / m with the forces of the new state, and the heat of
    the viscosity and the contact sliding; the work of the forces that other
-   fixes add, f - (force of pair axisph), over the step, sum dt f v_mean
+   fixes add, f - (force of pair axisph), over the step, sum dt f v_mean.
+   The positions moved with the velocities before the kick and the next
+   drift takes those after it, so the velocity at the positions of this step
+   is their mean v_mean (the leapfrog's velocity at the full step): the
+   kinetic energy sum m v_mean^2 / 2 is the one that belongs to the state
+   of the step; sum m v^2 / 2 of either velocity is off by O(dt). The heat
+   and the work of other forces over the kick, taken with v_mean as well,
+   belong half to the state of this step and half to that of the next
 ------------------------------------------------------------------------- */
 
 void FixAxisph::final_integrate()
@@ -976,38 +987,64 @@ void FixAxisph::final_integrate()
   const double scale = axisym ? TWO_PI : 1.0;
 
   const double damping = damping_scale();
-  double local[3] = {0.0, 0.0, 0.0};
+  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
     const double *term = terms[i];
+    const bool moves = mask[i] & motionbit;
+    const double dtfm = dt / rmass[i];
+    // the pair style booked the viscous heat with the velocities before the kick; over the
+    // kick it is minus the viscous force times their mean
+    const double viscous = dt * term[T_VISCOUS] -
+        (moves ? 0.5 * dtfm * dtfm * (term[T_VISCOUS_FR] * f[i][0] + term[T_VISCOUS_FZ] * f[i][1])
+               : 0.0);
     const double sliding = term[T_SLIDING] + damping * term[T_DAMPING];
-    temp[i] = m.heated(rho[i], temp[i], dt * (term[T_VISCOUS] + sliding + term[T_FLOW]) / m.cv);
-    local[0] += dt * rmass[i] * term[T_VISCOUS];
-    qvisc[i] += dt * term[T_VISCOUS];
+    local[4] += rmass[i] * (viscous + dt * (sliding + term[T_ARTIFICIAL]));
+    temp[i] = m.heated(rho[i], temp[i], (viscous + dt * (sliding + term[T_FLOW])) / m.cv);
+    local[0] += rmass[i] * viscous;
+    qvisc[i] += viscous;
     qart[i] += dt * term[T_ARTIFICIAL];
     local[1] += dt * rmass[i] * sliding;
-    if (!(mask[i] & motionbit)) {
+    if (!moves) {
       // an atom another fix moves works on the others through the forces of this pair style
       local[2] -= dt * (fpair[i][0] * v[i][0] + fpair[i][1] * v[i][1]);
       continue;
     }
     const double vr = v[i][0], vz = v[i][1];
-    const double dtfm = dt / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
     // the pair style booked the work of the artificial stress with the velocities before
     // the kick; over the kick it is its force times their mean (kept, not heat)
-    qart[i] -= 0.5 * dtfm * dtfm *
-        (term[T_ARTIFICIAL_FR] * f[i][0] + term[T_ARTIFICIAL_FZ] * f[i][1]);
+    const double stored =
+        0.5 * dtfm * dtfm * (term[T_ARTIFICIAL_FR] * f[i][0] + term[T_ARTIFICIAL_FZ] * f[i][1]);
+    qart[i] -= stored;
+    local[4] -= rmass[i] * stored;
     local[2] += 0.5 * dt * ((f[i][0] - fpair[i][0]) * (vr + v[i][0]) +
                             (f[i][1] - fpair[i][1]) * (vz + v[i][1]));
+    const double ur = 0.5 * (vr + v[i][0]), uz = 0.5 * (vz + v[i][1]);
+    local[3] += 0.5 * rmass[i] * (ur * ur + uz * uz);
   }
-  double all[3];
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double all[5];
+  MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, world);
   heat_viscous += scale * all[0];
   heat_sliding += scale * all[1];
   work_other += scale * all[2];
+  kinetic_kick = scale * all[3];
+  kick_heat = scale * all[4];
+  kick_work = scale * all[2];
+  kinetic_kick_step = update->ntimestep;
+}
+
+bool FixAxisph::kicked() const
+{
+  return kinetic_kick_step == update->ntimestep;
+}
+
+// the work of other forces up to the positions of this step
+double FixAxisph::work_at_step() const
+{
+  return kicked() ? work_other - 0.5 * kick_work : work_other;
 }
 
 /* ----------------------------------------------------------------------
@@ -1476,7 +1513,8 @@ int FixAxisph::modify_param(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    global energies of the group; per radian masses are summed over 2 pi r:
-   kinetic sum m v^2 / 2 (of the atoms this fix moves), internal sum m e with
+   kinetic sum m v^2 / 2 (of the atoms this fix moves; after a kick of this
+   run, with the mean velocity of that kick), internal sum m e with
    e = e_cold + C_V (T - T0) +
    the elastic energy of the deviator + cold work, the stored energy of the
    contacts, heat content sum m C_V T
@@ -1502,10 +1540,12 @@ FixAxisph::Energies FixAxisph::sum_energies() const
   int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const bool kick = kicked();
   double local[4] = {0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (mask[i] & motionbit) local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
+    if ((mask[i] & motionbit) && !kick)
+      local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
     local[1] += rmass[i] * internal_energy(i);
     if (mech) local[2] += terms[i][T_CONTACT_ENERGY];
     local[3] += rmass[i] * (*mat)[type[i]].cv * temp[i];
@@ -1513,7 +1553,8 @@ FixAxisph::Energies FixAxisph::sum_energies() const
   double all[4];
   MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_SUM, world);
   const double scale = axisym ? TWO_PI : 1.0;
-  return {scale * all[0], scale * all[1], scale * all[2], scale * all[3]};
+  return {kick ? kinetic_kick : scale * all[0], scale * all[1] - (kick ? 0.5 * kick_heat : 0.0),
+          scale * all[2], scale * all[3]};
 }
 
 /* ----------------------------------------------------------------------
@@ -1526,7 +1567,7 @@ void FixAxisph::check_energy(bool force_now)
   if (!force_now && update->ntimestep % ENERGY_EVERY) return;
   const Energies e = sum_energies();
   kinetic_max = std::max(kinetic_max, e.kinetic);
-  drift = e.total() + removed[3] - energy0 - work_other;
+  drift = e.total() + removed[3] - energy0 - work_at_step();
   drift_step = update->ntimestep;
   const double reference = std::max(kinetic_max, energy_scale);
   if (energy_tol == 0.0 || !(reference > 0.0)) return;
@@ -1567,7 +1608,7 @@ void FixAxisph::post_run()
   utils::logmesg(lmp,
                  "Fix axisph energy: change {:.6g} less work of other forces {:.6g} = drift "
                  "{:.6g} ({:.4g} % of the reference energy {:.6g})\n",
-                 drift + work_other, work_other, drift,
+                 drift + work_at_step(), work_at_step(), drift,
                  reference > 0.0 ? 100.0 * drift / reference : 0.0, reference);
   if (removed[0] > 0.0)
     utils::logmesg(lmp, "Fix axisph: {} atoms left the box in this run and were removed "
@@ -1617,7 +1658,7 @@ double FixAxisph::compute_vector(int n)
     case V_EMBED:
       return embedded;
     case V_WORK:
-      return work_other;
+      return work_at_step();
     case V_DRIFT: {
       const double reference = std::max(kinetic_max, energy_scale);
       return reference > 0.0 ? drift / reference : 0.0;

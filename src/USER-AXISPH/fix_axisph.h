@@ -76,12 +76,14 @@ class FixAxisph : public Fix {
   // strain rates and spin (eq. 9); the heating by the viscosity and by the contact, the
   // heat of the artificial conductivity (last column), the
   // stored energy and the squared frequency of the contacts of an atom, the signal speed
-  // of its viscosity, 1 if it is eroded (2: torn); the force pair axisph puts
-  // on it; Shepard sums W~ over all bodies (also ghosts) and W over the own one; the
+  // of its viscosity, 1 if it is eroded (2: torn), the work of the artificial stress, the
+  // heat of the artificial conductivity and of the damping, the forces of the artificial
+  // stress and of the viscosity; the force pair axisph puts on it; Shepard sums W~ over all bodies (also ghosts) and W over the own one; the
   // viscosity switch (also ghosts)
   enum { E_ZZ, E_RR, E_TT, E_ZR, E_SPIN, NSTRAIN };
   enum { T_VISCOUS, T_SLIDING, T_CONTACT_ENERGY, T_CONTACT_STIFFNESS, T_SIGNAL, T_ERODED,
-         T_ARTIFICIAL, T_FLOW, T_DAMPING, T_ARTIFICIAL_FR, T_ARTIFICIAL_FZ, NTERMS };
+         T_ARTIFICIAL, T_FLOW, T_DAMPING, T_ARTIFICIAL_FR, T_ARTIFICIAL_FZ, T_VISCOUS_FR,
+         T_VISCOUS_FZ, NTERMS };
   double **strain_rate() const { return strain; }
   double **step_terms() const { return terms; }
   double **pair_force() const { return fpair; }
@@ -163,6 +165,14 @@ class FixAxisph : public Fix {
   double energy_tol;
   double energy0, work_other, kinetic_max, energy_scale, drift;
   bigint drift_step;
+  // the energies at the positions of the last kick's step (the step of the kick, -1
+  // before the first of a run): the kinetic energy with the mean of the velocities before
+  // and after it; the heat (and stored work) and the work of other forces that kick gave,
+  // of which the state at the positions holds half
+  double kinetic_kick, kick_heat, kick_work;
+  bigint kinetic_kick_step;
+  bool kicked() const;
+  double work_at_step() const;
 
   double *custom(int index) const;
   void parse_keyword(int narg, char **arg, int &iarg);

@@ -84,9 +84,9 @@ enum { SH_LRR, SH_LZZ, SH_LRZ, SH_URR, SH_UZZ, SH_URZ, SH_WTILDE, SH_SPREAD, SH_
 // the contact forces, energy and stiffness (momentum)
 enum { SUM_DUDZ, SUM_DVDR, SUM_DUDR, SUM_DVDZ, SUM_FZ, SUM_FR, SUM_VISC, SUM_FLOW, SUM_ART,
        SUM_SLIDE, SUM_PFZ, SUM_PFR, SUM_EPOT, SUM_STIFF, SUM_FRICTION, SUM_DAMP, NSUM };
-// the momentum pass keeps the force of the artificial stress in the columns of the velocity
-// gradients, which the strain rates have taken by then
-enum { SUM_ARTFR = SUM_DUDZ, SUM_ARTFZ = SUM_DVDR };
+// the momentum pass keeps the forces of the artificial stress and of the viscosity in the
+// columns of the velocity gradients, which the strain rates have taken by then
+enum { SUM_ARTFR = SUM_DUDZ, SUM_ARTFZ = SUM_DVDR, SUM_VISCFR = SUM_DUDR, SUM_VISCFZ = SUM_DVDZ };
 // columns of pairdata: the stress the pair loops use (r-weighted in the axisymmetric
 // form), the gradient corrections L and U, sound speed, density, area, radius, viscosity
 // switch, Shepard sum W of the own body, pressure and temperature
@@ -1488,10 +1488,10 @@ void PairAxisph::momentum()
   if (any_contact) penalty_pass();
 
   // the force sums only, and the contact ones where bodies touch
-  // (SUM_FLOW only with the artificial conductivity, SUM_ART with the artificial stress)
-  // (and the force of the artificial stress, in the first columns, with it)
+  // (SUM_FLOW only with the artificial conductivity, SUM_ART with the artificial stress),
+  // with the forces of the viscosity and the artificial stress in the first columns
   if (force->newton_pair) {
-    const int first = (art_eps > 0.0) ? static_cast<int>(SUM_ARTFR) : SUM_FZ;
+    const int first = SUM_ARTFR;
     halo.reverse(msum[0], NWORK, first,
                  any_contact         ? NSUM - first
                      : art_eps > 0.0 ? SUM_ART + 1 - first
@@ -1532,6 +1532,7 @@ struct PairTerms {
   double uar, uaz, ubr, ubz;    // U-corrected gradients (axial force, axial velocity)
   double fr, fz, heat, art;    // force, viscous heating, work of the artificial stress
   double art_r, art_z;         // the artificial stress's part of the force
+  double visc_r, visc_z;       // the viscosity's part of the force
 };
 
 template <bool AXISYM, bool CONSERVE, bool IMAGE, bool ART, bool SPLIT = true>
@@ -1581,9 +1582,11 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
       viscosity(dr, dz, dvr, dvz, 0.5 * (pd[pa + PD_C] + pd[pb + PD_C]),
                 0.5 * (pd[pa + PD_RHO] + pd[pb + PD_RHO]), 0.5 * (pd[pa + PD_F] + pd[pb + PD_F]));
   const double mgr = 0.5 * (t.gar + t.gbr), mgz = 0.5 * (t.uaz + t.ubz);
-  t.fr = ar + br + pi * mgr;
-  t.fz = IMAGE ? 0.0 : az + bz + pi * mgz;
-  t.heat = 0.5 * pi * (dvr * mgr + (IMAGE ? 0.0 : dvz * mgz));
+  t.visc_r = pi * mgr;
+  t.visc_z = IMAGE ? 0.0 : pi * mgz;
+  t.fr = ar + br + t.visc_r;
+  t.fz = IMAGE ? 0.0 : az + bz + t.visc_z;
+  t.heat = 0.5 * (dvr * t.visc_r + dvz * t.visc_z);
   t.art = t.art_r = t.art_z = 0.0;
   if (ART) {
     // R of b as a sees it: a mirror image has the reflected shear component and radius
@@ -1689,6 +1692,8 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
   suma[SUM_FZ] += vb * t.fz;
   suma[SUM_FR] += vb * t.fr;
   suma[SUM_VISC] += vb * t.heat;
+  suma[SUM_VISCFR] += vb * t.visc_r;
+  suma[SUM_VISCFZ] += vb * t.visc_z;
   suma[SUM_FLOW] += vb * flow;
   if (art) {
     suma[SUM_ART] += vb * t.art;
@@ -1700,6 +1705,8 @@ inline void PairAxisph::interact(const PassData &pass, int a, int b, bool image,
     sumb[SUM_FZ] -= va * t.fz;
     sumb[SUM_FR] -= va * t.fr;
     sumb[SUM_VISC] += va * t.heat;
+    sumb[SUM_VISCFR] -= va * t.visc_r;
+    sumb[SUM_VISCFZ] -= va * t.visc_z;
     sumb[SUM_FLOW] -= va * flow;
     if (art) {
       sumb[SUM_ART] += va * t.art;
@@ -1996,7 +2003,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   const double va = pd[NPD * i + PD_VOL];
 
   double fz = 0.0, fr = 0.0, heat = 0.0, work = 0.0, gain = 0.0, afr = 0.0, afz = 0.0;
-#pragma omp simd reduction(+ : fz, fr, heat, work, gain, afr, afz)
+  double vfr = 0.0, vfz = 0.0;
+#pragma omp simd reduction(+ : fz, fr, heat, work, gain, afr, afz, vfr, vfz)
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const double dr = xi - x[3 * j], dz = yi - x[3 * j + 1];
@@ -2011,6 +2019,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     fz += vb * t.fz;
     fr += vb * t.fr;
     heat += vb * t.heat;
+    vfr += vb * t.visc_r;
+    vfz += vb * t.visc_z;
     if (ART) {
       work += vb * t.art;
       afr += vb * t.art_r;
@@ -2024,6 +2034,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     sums[row + SUM_FZ] -= so * t.fz;
     sums[row + SUM_FR] -= so * t.fr;
     sums[row + SUM_VISC] += so * t.heat;
+    sums[row + SUM_VISCFR] -= so * t.visc_r;
+    sums[row + SUM_VISCFZ] -= so * t.visc_z;
     if (FLOW) sums[row + SUM_FLOW] -= so * flow;
     if (ART) {
       sums[row + SUM_ART] += so * t.art;
@@ -2035,6 +2047,8 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   sum_i[SUM_FZ] += fz;
   sum_i[SUM_FR] += fr;
   sum_i[SUM_VISC] += heat;
+  sum_i[SUM_VISCFR] += vfr;
+  sum_i[SUM_VISCFZ] += vfz;
   if (FLOW) sum_i[SUM_FLOW] += gain;
   if (ART) {
     sum_i[SUM_ART] += work;
@@ -2075,6 +2089,8 @@ void PairAxisph::finish_forces()
     term[FixAxisph::T_ARTIFICIAL] = sum[SUM_ART] * rr;
     term[FixAxisph::T_ARTIFICIAL_FR] = art_eps > 0.0 ? rmass[i] * sum[SUM_ARTFR] * rr : 0.0;
     term[FixAxisph::T_ARTIFICIAL_FZ] = art_eps > 0.0 ? rmass[i] * sum[SUM_ARTFZ] * rr : 0.0;
+    term[FixAxisph::T_VISCOUS_FR] = rmass[i] * sum[SUM_VISCFR] * rr;
+    term[FixAxisph::T_VISCOUS_FZ] = rmass[i] * sum[SUM_VISCFZ] * rr;
     term[FixAxisph::T_SLIDING] = (sum[SUM_SLIDE] + sum[SUM_FRICTION]) * rr;
     term[FixAxisph::T_CONTACT_ENERGY] = sum[SUM_EPOT];
     term[FixAxisph::T_CONTACT_STIFFNESS] = sum[SUM_STIFF];
