@@ -66,8 +66,8 @@ reference temperature) with a ring of it compressed by 1.85 % (about 1.3 GPa), w
 any viscosity, for 5 ns: a planar disc (ring at x = 2-4 um), a torus off the axis in
 axisymmetric mode (around r = 20 um, ring at r = 19-21 um: no particle within the support
 of the axis) and a sphere at the axis (ring at r = 2-4 um, whose waves converge on the
-axis). The drift is fix axisph's change of kinetic plus internal energy over its reference
-energy, here the ring's stored energy. The first table is extrapolated linearly in kappa1
+axis). The drift is fix axisph's change of kinetic plus internal energy (at the positions
+of each step, docs/fix_axisph.rst) over its reference energy, here the ring's stored energy. The first table is extrapolated linearly in kappa1
 to 0 from the two shortest steps of each body and spacing; the runs:
 
 | body | dx (um) | kappa1 | drift (%) |
@@ -82,9 +82,9 @@ image -v_r of the radial velocity) make the force exact for uniform states and t
 rate exact for linear velocities up to the axis, but the force is then not the exact adjoint
 of the strain rate there (the adjoint of the odd image of r sigma has the even image of
 v_r; the even image of r sigma, which would make it the adjoint, does not keep a uniform
-state at rest next to the axis). The error lives in the layer within the support of the axis; it is 2.15 % of the
+state at rest next to the axis). The error lives in the layer within the support of the axis; it is {coarse} of the
 ring's energy at 0.5 um, where the ring's inner edge lies within that support at the start,
-and about 0.2 % at 0.25 and 0.125 um. Test:
+and {fine} at 0.25 and 0.125 um. Test:
 `tests/test_contact_axis.py::test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step`
 (the disc and the torus).
 
@@ -100,7 +100,10 @@ def write_page(rows: list[dict], limits: list[dict]) -> None:
     lines.append(PAGE_METHOD)
     lines += [f"| {r['body']} | {r['dx'] * 1e6:g} | {r['kappa1']:g} | {100 * r['drift']:+.3f} |\n"
               for r in rows]
-    lines.append(PAGE_TAIL)
+    sphere = {r["dx"]: r["limit"] for r in limits if r["body"] == "sphere at the axis"}
+    fine = [f"{100 * sphere[dx]:+.2f} %" for dx in sorted(sphere, reverse=True)[1:]]
+    lines.append(PAGE_TAIL.format(coarse=f"{100 * sphere[max(sphere)]:+.2f} %",
+                                  fine=", ".join(fine)))
     (DOCS / "verification-energy.md").write_text("".join(lines))
 
 

@@ -553,9 +553,9 @@ def test_inviscid_energy_error_away_from_the_axis_is_that_of_the_time_step(
     # with a ring compressed by 1.85 % and no viscosity: the scheme conserves kinetic plus
     # internal energy but for the error of the time integration, so that sixteen times
     # shorter steps over the same 5 ns leave less than a fifth of the drift (measured
-    # 0.04 and 0.10); a force that is not the adjoint of the strain rate leaves a drift that
+    # 0.03 and 0.04); a force that is not the adjoint of the strain rate leaves a drift that
     # does not shrink with the step (at the axis, where the mirror images are exact for
-    # uniform states but not the adjoint: 4.7 % and 2.3 % of the ring's stored energy)
+    # uniform states but not the adjoint: 3.2 % and 2.2 % of the ring's stored energy)
     place = ({"xlo": -15e-6, "centre": 0.0, "inner": 2e-6, "outer": 4e-6}
              if geometry == "planar" else
              {"xlo": 0.0, "centre": 20e-6, "inner": 19e-6, "outer": 21e-6})
