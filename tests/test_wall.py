@@ -105,7 +105,7 @@ def test_sphere_bounces_off_the_wall_as_hertz_says(tmp_path: Path) -> None:
     assert r["restitution"] > 0.97
     assert r["lowest"] > DX / 3
     # the energy lent to the wall's spring comes back: the drift of the symplectic step
-    # while the sphere presses (0.5 % of the kinetic energy) vanishes after the rebound
+    # while the sphere presses (0.34 % of the kinetic energy) vanishes after the rebound
     assert abs(r["drift"]) < 1e-3 and r["transient"] < 1e-2
     assert "Fix axisph energy: change" in r["output"]
 
