@@ -286,8 +286,8 @@ def wall_study_lines(study: dict) -> list[str]:
          "'wall x3': the wall's penalty three times as stiff."),
         "",
         ("| speed (m/s) | a_max / R | dx (um) | a_max / dx | F_max / Hertz | t_c / Hertz "
-         "| F_max / Hertz, wall x3 | t_c / Hertz, wall x3 | visc. |"),
-        "|---|---|---|---|---|---|---|---|---|",
+         "| F_max / Hertz, wall x3 | t_c / Hertz, wall x3 | e | visc. |"),
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     key = {(r["speed"], r["dx"], r["stiffness"]): r for r in rows}
     for speed in sorted({r["speed"] for r in rows}):
@@ -303,7 +303,7 @@ def wall_study_lines(study: dict) -> list[str]:
                 f"{base['contact_radius_hertz'] / dx:.1f} | "
                 f"{base['force_max'] / base['force_hertz']:.4f} | "
                 f"{base['duration'] / base['duration_hertz']:.4f} | {extra} | "
-                f"{100 * base['viscous_heat'] / base['kinetic']:.2f} % |")
+                f"{base['restitution']:.4f} | {100 * base['viscous_heat'] / base['kinetic']:.2f} % |")
     lines += ["", *wall_study_findings(rows, variants), "",
               "Made with " + ", then ".join(f"`{c}`" for c in commands) + "."]
     return lines
