@@ -266,17 +266,26 @@ def test_sphere_on_wall_energy_and_timestep(tmp_path: Path) -> None:
     assert abs(heights[0.15] - heights[0.075]) < 0.005 * 20e-6
 
 
-def test_unstable_run_stops_with_a_clear_error(tmp_path: Path) -> None:
+def test_too_large_a_step_stops_with_a_clear_error(tmp_path: Path) -> None:
+    # the impact of in.sphere_wall at the largest step kappa1 = 1 stays bounded but its energy
+    # error reaches 2.7 % of the kinetic energy within 5 ns (0.2 % at kappa1 0.6); a watchdog
+    # tolerance of 1 % stops it with a message that names the step, while the default step
+    # runs through
     from axisph.runner import run_lammps
 
-    result = run_lammps(SPHERE, {"dx": 0.5e-6, "kappa1": 1.0, "tend": 5e-9}, cwd=tmp_path)
-    assert result.returncode != 0
-    assert result.error is not None
-    assert "Fix axisph:" in result.error and "at step" in result.error
-    # the message names the cause: a step past the stable one or a density driven out of
-    # the equation of state's range, with the remedy of a smaller kappa1
-    assert any(cause in result.error for cause in
-               ("unstable", "time step is too large", "lower kappa1"))
+    deck = tmp_path / "in.sphere_wall"
+    deck.write_text(SPHERE.read_text().replace("temp ${temp}", "temp ${temp} energy 0.01"))
+    for kappa1 in (1.0, 0.3):
+        folder = tmp_path / f"k{kappa1}"
+        folder.mkdir()
+        result = run_lammps(deck, {"dx": 0.5e-6, "kappa1": kappa1, "tend": 5e-9}, cwd=folder)
+        if kappa1 == 0.3:
+            assert result.returncode == 0, result.output[-2000:]
+            continue
+        assert result.returncode != 0
+        assert result.error is not None
+        assert "Fix axisph: energy drift" in result.error and "at step" in result.error
+        assert "its step too large (kappa1 = 1)" in result.error
 
 
 PAIR_PATHS = preamble("0.4e-6", (0, 40, 0, 30), types=2, skin="0.08e-6",

@@ -986,7 +986,8 @@ void FixAxisph::final_integrate()
   const int nlocal = atom->nlocal;
   const double scale = axisym ? TWO_PI : 1.0;
 
-  const double damping = damping_scale();
+  const KickScales scale_of = kick_scales();
+  const double damping = scale_of.damping;
   double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -994,11 +995,7 @@ void FixAxisph::final_integrate()
     const double *term = terms[i];
     const bool moves = mask[i] & motionbit;
     const double dtfm = dt / rmass[i];
-    // the pair style booked the viscous heat with the velocities before the kick; over the
-    // kick it is minus the viscous force times their mean
-    const double viscous = dt * term[T_VISCOUS] -
-        (moves ? 0.5 * dtfm * dtfm * (term[T_VISCOUS_FR] * f[i][0] + term[T_VISCOUS_FZ] * f[i][1])
-               : 0.0);
+    const double viscous = dt * scale_of.viscous * term[T_VISCOUS];
     const double sliding = term[T_SLIDING] + damping * term[T_DAMPING];
     local[4] += rmass[i] * (viscous + dt * (sliding + term[T_ARTIFICIAL]));
     temp[i] = m.heated(rho[i], temp[i], (viscous + dt * (sliding + term[T_FLOW])) / m.cv);
@@ -1048,33 +1045,39 @@ double FixAxisph::work_at_step() const
 }
 
 /* ----------------------------------------------------------------------
-   the damping heat of the step: pair axisph and the damped walls give each
-   particle's dissipation from the velocities before the kick (T_DAMPING,
-   never negative); the work of the damping forces over the kick, with the mean
-   of the velocities before and after it, is what the kinetic energy loses,
-   and its share of the given heat scales each particle's heat, so that the
-   heat is that work exactly (0 if the forces did no negative work)
+   the scales of the damping heat and of the viscous heat of the step. Pair
+   axisph (and the damped walls) give each particle its dissipation from the
+   velocities before the kick (never negative); the work of the damping and
+   of the viscous forces over the kick, with the mean of the velocities
+   before and after it, is what the kinetic energy loses, and its share of
+   the given heat scales each particle's heat, so that the heat is that work
+   exactly and no particle is cooled (0 if the forces did no negative work)
 ------------------------------------------------------------------------- */
 
-double FixAxisph::damping_scale() const
+FixAxisph::KickScales FixAxisph::kick_scales() const
 {
-  if (!damped) return 0.0;
   const double dt = update->dt;
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  double local[2] = {0.0, 0.0}, all[2];
+  double local[4] = {0.0, 0.0, 0.0, 0.0}, all[4];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    local[0] += rmass[i] * terms[i][T_DAMPING];
-    const double kick = (mask[i] & motionbit) ? dt / rmass[i] : 0.0;
-    for (int k = 0; k < 2; k++)
-      local[1] -= fdamp[i][k] * (v[i][k] + 0.5 * kick * f[i][k]);
+    const double *term = terms[i];
+    const double kick = (mask[i] & motionbit) ? 0.5 * dt / rmass[i] : 0.0;
+    local[0] += rmass[i] * term[T_VISCOUS];
+    local[1] -= term[T_VISCOUS_FR] * (v[i][0] + kick * f[i][0]) +
+        term[T_VISCOUS_FZ] * (v[i][1] + kick * f[i][1]);
+    if (!damped) continue;
+    local[2] += rmass[i] * term[T_DAMPING];
+    for (int k = 0; k < 2; k++) local[3] -= fdamp[i][k] * (v[i][k] + kick * f[i][k]);
   }
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  if (all[0] <= 0.0 || all[1] <= 0.0) return 0.0;
-  return all[1] / all[0];
+  MPI_Allreduce(local, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  auto share = [](double given, double work) {
+    return (given <= 0.0 || work <= 0.0) ? 0.0 : work / given;
+  };
+  return {share(all[2], all[3]), all[0] > 0.0 ? share(all[0], all[1]) : 1.0};
 }
 
 /* ---------------------------------------------------------------------- */

@@ -197,7 +197,10 @@ class FixAxisph : public Fix {
   double current_time() const;
   void update_timestep();
   void check_dump_intervals();
-  double damping_scale() const;
+  struct KickScales {
+    double damping, viscous;
+  };
+  KickScales kick_scales() const;
   void check_conduction_step();
   void fill_peratom();
   void start_state();
