@@ -521,6 +521,7 @@ velocity all ramp vy 100 -100 y 0 3.2e-6 units box
 thermo_style custom step f_sph[15]
 thermo_modify format float %.10g
 thermo {steps}
+dump d all custom {steps} squeeze.dump id d_qvisc
 run {steps}
 """
 
@@ -534,7 +535,8 @@ def test_squeezed_block_keeps_its_energy_with_the_viscosity(tmp_path: Path,
     # (planar) and 0.51 % (axisymmetric) of the kinetic energy at kappa1 0.3 and 0.035 %,
     # 0.010 % at 0.03, with the kinetic energy of the mean velocity of each kick and the
     # viscous heat over the kick; with the velocities after the kick and the heat of
-    # those before it, 8.1 % and 7.6 % at 0.3, falling only as the step (0.65 %, 0.58 %)
+    # those before it, 8.1 % and 7.6 % at 0.3, falling only as the step (0.65 %, 0.58 %);
+    # no particle's viscous heat is negative
     drift = {}
     for kappa1, steps in ((0.3, 12), (0.03, 120)):
         folder = tmp_path / f"k{kappa1}"
@@ -542,6 +544,8 @@ def test_squeezed_block_keeps_its_energy_with_the_viscosity(tmp_path: Path,
         result = run_text(SQUEEZE.format(geometry=geometry, kappa1=kappa1, steps=steps), folder)
         assert result.returncode == 0, result.output[-2000:]
         drift[kappa1] = abs(thermo_tables(result.output)[-1]["f_sph[15]"][-1])
+        heat = read_dump(folder / "squeeze.dump")[-1]["d_qvisc"]
+        assert heat.min() >= 0.0 and heat.max() > 0.0
     assert drift[0.3] < 0.01
     assert drift[0.03] < drift[0.3] / 12.0
 
