@@ -175,7 +175,7 @@ def contact_period(dx: float, stiffness: float = 1.0) -> float:
     """The period 2 pi / omega of a particle on the penalty contact's springs
     (ContactPenalty::omega2) for the particle's Al."""
     al = load("Al-paper")
-    modulus = al.bulk_modulus + 4.0 * al.shear_modulus / 3.0
+    modulus = al.longitudinal_modulus
     return 2.0 * np.pi * dx / np.sqrt(2.0 * stiffness * modulus / al.rho0)
 
 

@@ -266,9 +266,9 @@ def uniaxial_stiffening(strain: float) -> float:
     rate gives the deviator of the logarithmic strain -ln(1 - e)): the ratio of the axial
     stresses minus 1, for the Al of the sphere."""
     al = load("Al-paper")
-    shear = 4.0 / 3.0 * al.shear_modulus
+    shear = al.longitudinal_modulus - al.bulk_modulus
     model = al.bulk_modulus * strain - shear * math.log(1.0 - strain)
-    return model / ((al.bulk_modulus + shear) * strain) - 1.0
+    return model / (al.longitudinal_modulus * strain) - 1.0
 
 
 def wall_study_lines(study: dict) -> list[str]:
@@ -340,16 +340,13 @@ def wall_study_findings(rows: list[dict], variants: list[dict]) -> list[str]:
     same = [r for r in rows if r["stiffness"] == 1.0 and (
         (r["speed"] == 2.0 and r["dx"] == spacings[0])
         or (r["speed"] == 10.0 and len(spacings) > 1 and r["dx"] == spacings[1]))]
+    longitudinal = load("Al-paper").longitudinal_modulus
     if len(same) == 2:
-        al = load("Al-paper")
-        longitudinal = al.bulk_modulus + 4.0 / 3.0 * al.shear_modulus
-
         def penalty_share(r: dict) -> float:
             # the default wall's overlap under Hertz's peak pressure, dx p0 / M, over
             # Hertz's approach
-            peak = 2.0 / math.pi * hertz_of(r["speed"], 0.0).modulus * (
-                r["contact_radius_hertz"] / RADIUS)
-            return r["dx"] * peak / longitudinal / r["delta_hertz"]
+            theory = hertz_of(r["speed"], 0.0)
+            return r["dx"] * theory.peak_pressure / longitudinal / theory.delta_max
 
         slow, fast = sorted(same, key=lambda r: r["speed"])
         out.append(
@@ -376,9 +373,7 @@ def wall_study_findings(rows: list[dict], variants: list[dict]) -> list[str]:
     ratios = sorted({round(r["contact_radius_hertz"] / RADIUS, 4) for r in rows})
     if ratios:
         sneddon = [100 * (hertz.sneddon_ratio(a) - 1.0) for a in ratios]
-        al = load("Al-paper")
         modulus = hertz_of(10.0, 0.0).modulus
-        longitudinal = al.bulk_modulus + 4.0 / 3.0 * al.shear_modulus
         strains = [2.0 / math.pi * modulus * a / longitudinal for a in ratios]
         stiff = [100 * uniaxial_stiffening(e) for e in strains]
         out.append(
@@ -494,7 +489,7 @@ def findings(rows: list[dict]) -> list[str]:
         change = max(abs(r[k] / b[k] - 1.0) for r, b in damped
                      for k in ("force_max", "duration", "restitution"))
         al = load("Al-paper")
-        springs = [r["duration"] * math.sqrt(2.0 * (al.bulk_modulus + 4.0 * al.shear_modulus / 3.0)
+        springs = [r["duration"] * math.sqrt(2.0 * al.longitudinal_modulus
                                              / al.rho0) / (2.0 * math.pi * r["dx"])
                    for r, _ in damped]
         spacings = ", ".join(f"{r['dx'] * 1e6:g}" for r, _ in damped)

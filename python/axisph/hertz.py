@@ -77,6 +77,11 @@ class Hertz:
         """Largest radius of the contact area."""
         return math.sqrt(self.radius * self.delta_max)
 
+    @property
+    def peak_pressure(self) -> float:
+        """Largest contact pressure, 3 F_max / (2 pi a_max^2) = (2 / pi) E* a_max / R."""
+        return 1.5 * self.force_max / (math.pi * self.contact_radius ** 2)
+
     def history(self, points: int = 200) -> tuple[np.ndarray, np.ndarray]:
         """Times from the first touch and contact forces over the whole contact."""
         def rhs(_tau: float, y: np.ndarray) -> list[float]:

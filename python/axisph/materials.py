@@ -71,9 +71,14 @@ class Material:
         return self.conductivity / (self.rho0 * self.cv)
 
     @property
+    def longitudinal_modulus(self) -> float:
+        """M = K + 4G/3, the modulus of uniaxial strain, in Pa."""
+        return self.bulk_modulus + 4.0 * self.shear_modulus / 3.0
+
+    @property
     def longitudinal_speed(self) -> float:
-        """Speed of a longitudinal elastic wave, sqrt((K + 4G/3) / rho0), in m/s."""
-        return math.sqrt((self.bulk_modulus + 4.0 * self.shear_modulus / 3.0) / self.rho0)
+        """Speed of a longitudinal elastic wave, sqrt(M / rho0), in m/s."""
+        return math.sqrt(self.longitudinal_modulus / self.rho0)
 
 
 @functools.cache

@@ -993,8 +993,6 @@ void FixAxisph::final_integrate()
     if (!(mask[i] & groupbit)) continue;
     const Material &m = (*mat)[type[i]];
     const double *term = terms[i];
-    const bool moves = mask[i] & motionbit;
-    const double dtfm = dt / rmass[i];
     const double viscous = dt * scale_of.viscous * term[T_VISCOUS];
     const double sliding = term[T_SLIDING] + damping * term[T_DAMPING];
     local[4] += rmass[i] * (viscous + dt * (sliding + term[T_ARTIFICIAL]));
@@ -1003,12 +1001,13 @@ void FixAxisph::final_integrate()
     qvisc[i] += viscous;
     qart[i] += dt * term[T_ARTIFICIAL];
     local[1] += dt * rmass[i] * sliding;
-    if (!moves) {
+    if (!(mask[i] & motionbit)) {
       // an atom another fix moves works on the others through the forces of this pair style
       local[2] -= dt * (fpair[i][0] * v[i][0] + fpair[i][1] * v[i][1]);
       continue;
     }
     const double vr = v[i][0], vz = v[i][1];
+    const double dtfm = dt / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
     // the pair style booked the work of the artificial stress with the velocities before
