@@ -44,6 +44,8 @@ class Viscosity : public SubModel {
     }
   };
   Pair with_length(double h) const { return {alpha, beta, eps, h}; }
+  // false with alpha = beta = 0: the pair loops leave the viscosity out
+  bool acts() const { return alpha > 0.0 || beta > 0.0; }
 
   // the switch f of a particle with velocity divergence div and curl |curl| (sound speed c,
   // smoothing length h): 1 for the paper's form

@@ -1489,9 +1489,11 @@ void PairAxisph::momentum()
 
   // the force sums only, and the contact ones where bodies touch
   // (SUM_FLOW only with the artificial conductivity, SUM_ART with the artificial stress),
-  // with the forces of the viscosity and the artificial stress in the first columns
+  // with the forces of the artificial stress and of the viscosity in the first columns
   if (force->newton_pair) {
-    const int first = SUM_ARTFR;
+    const int first = (art_eps > 0.0) ? int(SUM_ARTFR)
+        : viscosity->acts()           ? int(SUM_VISCFR)
+                                      : int(SUM_FZ);
     halo.reverse(msum[0], NWORK, first,
                  any_contact         ? NSUM - first
                      : art_eps > 0.0 ? SUM_ART + 1 - first
@@ -1535,7 +1537,7 @@ struct PairTerms {
   double visc_r, visc_z;       // the viscosity's part of the force
 };
 
-template <bool AXISYM, bool CONSERVE, bool IMAGE, bool ART, bool SPLIT = true>
+template <bool AXISYM, bool CONSERVE, bool IMAGE, bool ART, bool SPLIT = true, bool VISC = true>
 inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, double dr,
                             double dz, double dvr, double dvz, double fdr, double fn,
                             const Viscosity::Pair &viscosity)
@@ -1578,9 +1580,11 @@ inline PairTerms pair_terms(const double *pd, const double *art, int a, int b, d
   const double br = srr_b * t.gbr + szr_b * t.gbz;
   const double bz = szr_b * t.ubr + szz_b * t.ubz;
   const double rbar = AXISYM ? 0.5 * (pd[pa + PD_R] + flip * pd[pb + PD_R]) : 1.0;
-  const double pi = rbar *
-      viscosity(dr, dz, dvr, dvz, 0.5 * (pd[pa + PD_C] + pd[pb + PD_C]),
-                0.5 * (pd[pa + PD_RHO] + pd[pb + PD_RHO]), 0.5 * (pd[pa + PD_F] + pd[pb + PD_F]));
+  const double pi = VISC ? rbar *
+          viscosity(dr, dz, dvr, dvz, 0.5 * (pd[pa + PD_C] + pd[pb + PD_C]),
+                    0.5 * (pd[pa + PD_RHO] + pd[pb + PD_RHO]),
+                    0.5 * (pd[pa + PD_F] + pd[pb + PD_F]))
+                        : 0.0;
   const double mgr = 0.5 * (t.gar + t.gbr), mgz = 0.5 * (t.uaz + t.ubz);
   t.visc_r = pi * mgr;
   t.visc_z = IMAGE ? 0.0 : pi * mgz;
@@ -1927,6 +1931,7 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
   const double *fn_of = art_factor_cached() ? art_factor.data() : nullptr;
   const PassData pass = pass_data();
   const bool vectorise = vector_loops && (art_eps == 0.0 || fn_of != nullptr);
+  const bool viscous = viscosity->acts();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *contact_i = contact[type[i]];
@@ -1941,11 +1946,12 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
 
     if ((!AXISYM || xi >= cut) && vectorise) {
       dispatch(
-          [&](auto art, auto split, auto flow) {
+          [&](auto art, auto split, auto flow, auto visc) {
             own_body_forces<AXISYM, CONSERVE, decltype(art)::value, decltype(split)::value,
-                            decltype(flow)::value>(i, jnum, jlist, fdr_of, fn_i);
+                            decltype(flow)::value, decltype(visc)::value>(i, jnum, jlist,
+                                                                          fdr_of, fn_i);
           },
-          art_eps > 0.0, AXISYM && CONSERVE && xi < 2.0 * cut, alpha_u > 0.0);
+          art_eps > 0.0, AXISYM && CONSERVE && xi < 2.0 * cut, alpha_u > 0.0, viscous);
       continue;
     }
 
@@ -1985,7 +1991,7 @@ template <bool AXISYM, bool CONSERVE> void PairAxisph::own_body_pass()
    the support or with another body gets a zero kernel gradient and adds zeros
 ------------------------------------------------------------------------- */
 
-template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW>
+template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW, bool VISC>
 void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
                                  const double *fn_of)
 {
@@ -2013,14 +2019,16 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const double fdr = contact_i[jtype] ? 0.0 : fdr_of[jj];
     // the pair factor f^n of the artificial stress, f = w / w(dx), stored by the kernel sums
     const double fn = ART ? fn_of[jj] : 0.0;
-    const PairTerms t = pair_terms<AXISYM, CONSERVE, false, ART, SPLIT>(
+    const PairTerms t = pair_terms<AXISYM, CONSERVE, false, ART, SPLIT, VISC>(
         pd, art, i, j, dr, dz, dvr, dvz, fdr, fn, visc);
     const double vb = pd[NPD * j + PD_VOL];
     fz += vb * t.fz;
     fr += vb * t.fr;
-    heat += vb * t.heat;
-    vfr += vb * t.visc_r;
-    vfz += vb * t.visc_z;
+    if (VISC) {
+      heat += vb * t.heat;
+      vfr += vb * t.visc_r;
+      vfz += vb * t.visc_z;
+    }
     if (ART) {
       work += vb * t.art;
       afr += vb * t.art_r;
@@ -2033,9 +2041,11 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
     const int row = NWORK * j;
     sums[row + SUM_FZ] -= so * t.fz;
     sums[row + SUM_FR] -= so * t.fr;
-    sums[row + SUM_VISC] += so * t.heat;
-    sums[row + SUM_VISCFR] -= so * t.visc_r;
-    sums[row + SUM_VISCFZ] -= so * t.visc_z;
+    if (VISC) {
+      sums[row + SUM_VISC] += so * t.heat;
+      sums[row + SUM_VISCFR] -= so * t.visc_r;
+      sums[row + SUM_VISCFZ] -= so * t.visc_z;
+    }
     if (FLOW) sums[row + SUM_FLOW] -= so * flow;
     if (ART) {
       sums[row + SUM_ART] += so * t.art;
@@ -2046,9 +2056,11 @@ void PairAxisph::own_body_forces(int i, int jnum, const int *jlist, const double
   double *sum_i = sums + NWORK * i;
   sum_i[SUM_FZ] += fz;
   sum_i[SUM_FR] += fr;
-  sum_i[SUM_VISC] += heat;
-  sum_i[SUM_VISCFR] += vfr;
-  sum_i[SUM_VISCFZ] += vfz;
+  if (VISC) {
+    sum_i[SUM_VISC] += heat;
+    sum_i[SUM_VISCFR] += vfr;
+    sum_i[SUM_VISCFZ] += vfz;
+  }
   if (FLOW) sum_i[SUM_FLOW] += gain;
   if (ART) {
     sum_i[SUM_ART] += work;

@@ -166,7 +166,7 @@ class PairAxisph : public Pair {
   template <bool AXISYM, bool CONSERVE, bool FORCES>
   void interact(const PassData &pass, int a, int b, bool image, double dr, double dz,
                 double dvr, double dvz, bool is_contact, bool both, double fdr);
-  template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW>
+  template <bool AXISYM, bool CONSERVE, bool ART, bool SPLIT, bool FLOW, bool VISC>
   void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
                        const double *fn_of);
   void finish_forces();
