@@ -60,6 +60,7 @@ VARIANTS = {
     "momentum shepard": PAIR_STYLE + " momentum shepard",
     "h = 1.6 dx": PAIR_STYLE + " hfac 1.6",
     "h = 2.5 dx": PAIR_STYLE + " hfac 2.5",
+    "ringarea 1.5": PAIR_STYLE + " ringarea 1.5",
 }
 
 

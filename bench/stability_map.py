@@ -43,7 +43,7 @@ COLUMNS = ("Step", "Time", "f_sph[1]", "f_sph[4]", "f_sph[5]", "f_sph[6]", "c_tm
            "f_sph[12]", "f_sph[15]")
 
 BASE = {"pair": "AlTi", "v": 550.0, "diameter": 20e-6, "kappa1": 0.3, "kappa2": 0.1,
-        "cstiff": 1.0, "cdamp": 0.0}
+        "cstiff": 1.0, "cdamp": 0.0, "ringarea": 0.0}
 SWEEPS = {
     "kappa1": [0.2, 0.3, 0.4, 0.5, 0.6],
     "kappa2": [0.05, 0.1, 0.2, 0.3, 0.4],
@@ -52,10 +52,11 @@ SWEEPS = {
     "pair": ["AlTi", "CuAl", "AlSteel", "WTi"],
 }
 # beyond the one-at-a-time sweeps: the speeds at which the default contact lets the bodies
-# pass through each other on the axis, with a penalty contact twice as stiff or damped at
-# 0.1 of critical
+# pass through each other on the axis, with a penalty contact twice as stiff, damped at
+# 0.1 of critical, or with the converged rings' own areas in the overlap (ringarea 1.5)
 EXTRA = [{"v": 1000.0, "cstiff": 2.0}, {"v": 1500.0, "cstiff": 2.0},
-         {"v": 1000.0, "cdamp": 0.1}, {"v": 1500.0, "cdamp": 0.1}]
+         {"v": 1000.0, "cdamp": 0.1}, {"v": 1500.0, "cdamp": 0.1},
+         {"v": 1000.0, "ringarea": 1.5}, {"v": 1500.0, "ringarea": 1.5}]
 # melting temperature of the particle material (Johnson-Cook T_m; Cu and W: the sets of
 # in.map)
 AL_TM = load("Al-paper").johnson_cook.Tm

@@ -47,15 +47,15 @@ def map_section(data):
          "of trouble are listed in the order they appeared."),
         "",
         ("| pair | v (m/s) | D (um) | kappa1 | kappa2 | contact stiffness | contact damping | "
-         "result | reached (ns) | energy error | hottest (K) / T_m | embedded | wall (s) | "
-         "first signs of trouble |"),
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+         "ringarea | result | reached (ns) | energy error | hottest (K) / T_m | embedded | "
+         "wall (s) | first signs of trouble |"),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["runs"]:
         lines.append(
             f"| {r['pair']} | {r['v']:g} | {r['diameter'] * 1e6:g} | {r['kappa1']:g} | "
             f"{r['kappa2']:g} | {r.get('cstiff', 1.0):g} | {r.get('cdamp', 0.0):g} | "
-            f"{r['status']} | "
+            f"{r.get('ringarea', 0.0):g} | {r['status']} | "
             f"{fmt(r.get('t_end_ns'), '.1f')} | "
             f"{fmt(r.get('energy_error'), '+.4f')} | {fmt(r.get('tmax_K'), '.0f')} / "
             f"{fmt(r.get('tmax_over_tm'), '.2f')} | {fmt(r.get('embedded_max'), '.2f')} | "
@@ -442,7 +442,7 @@ def stiffer_remark(runs) -> str:
     """What the runs with a stiffer or damped penalty contact (pair_coeff 1 2 contact
     stiffness s, damping zeta) show against the same scene with the default contact."""
     def plain(r):
-        return r.get("cstiff", 1.0) == 1.0 and not r.get("cdamp")
+        return r.get("cstiff", 1.0) == 1.0 and not r.get("cdamp") and not r.get("ringarea")
 
     out = []
     for r in runs:
@@ -454,12 +454,14 @@ def stiffer_remark(runs) -> str:
         mixed = (f", {r['axis_mixed']} plate particle(s) inside the particle on the axis at "
                  "the end" if r.get("axis_mixed") else ", the bodies apart on the axis")
         how = (f"damping {r['cdamp']:g}" if r.get("cdamp") else
+               f"ringarea {r['ringarea']:g}" if r.get("ringarea") else
                f"stiffness {r['cstiff']:g}")
         out.append(f"{r['pair']} at {r['v']:g} m/s with {how}: "
                    f"{r['status']} at {fmt(r.get('t_end_ns'), '.1f')} ns, energy error "
                    f"{fmt(r.get('energy_error'), '+.4f')}{mixed} (default contact: {base})")
     return (" With a stiffer or damped penalty contact (`pair_coeff 1 2 contact stiffness s` "
-            "or `damping zeta`): " + "; ".join(out) + "." if out else "")
+            "or `damping zeta`) or with the converged rings' own areas in the overlap "
+            "(`pair_style axisph ringarea c`): " + "; ".join(out) + "." if out else "")
 
 
 def through_remark(runs) -> str:

@@ -605,6 +605,31 @@ def test_only_a_lone_fast_fragment_leaves_with_outside_remove(tmp_path: Path,
     assert atoms[0] - 1 == atoms[-1]
 
 
+@pytest.mark.parametrize("speed", [1000, 1500])
+def test_converged_rings_with_their_area_keep_the_bodies_apart(tmp_path: Path,
+                                                               speed: int) -> None:
+    """The same scene with pair_style axisph ringarea 1.5: an Al ring converged on the axis
+    to less than 2/3 of its start radius weighs in the Ti's overlap with its own area
+    m / (1.5 rho0 r) instead of D^2, and the gradient of that overlap pushes it away from the
+    axis. The bodies stay apart (to 40 ns: the other body's share of a kernel sum at most
+    0.46 and 0.47, energy drift +0.18 and +0.46 %; with the default the share reaches the
+    embed check's 0.85 at 4.7 and 3.2 ns)."""
+    result = run_lammps(EXAMPLES / "stability-map" / "in.map",
+                        {"v": speed, "ringarea": 1.5, "tend": 10e-9, "tdump": 10e-9},
+                        cwd=tmp_path, timeout=300)
+    assert result.returncode == 0, result.output[-2000:]
+    tables = [t for t in thermo_tables(result.output) if "f_sph[12]" in t]
+    assert max(float(np.max(t["f_sph[12]"])) for t in tables) < 0.6
+    drift = re.findall(r"drift \S+ \((\S+) % of the reference", result.output)
+    assert abs(float(drift[-1])) < 1.0
+    # no Ti particle of the two columns next to the axis above the lowest Al particle there
+    frame = read_dump(tmp_path / "map.dump")[-1]
+    near = frame["x"] < 2.0 * 10e-6 / 38    # the spacing of level 2
+    al, ti = near & (frame["type"] == 1), near & (frame["type"] == 2)
+    assert al.any() and ti.any()
+    assert frame["y"][ti].max() < frame["y"][al].min()
+
+
 def test_bodies_passing_through_each_other_on_the_axis_are_named(tmp_path: Path) -> None:
     """Al on Ti at 1000 m/s with the default contact (docs/stability.md): Al rings converge
     on the axis and push into the Ti there; the stop says so, with the area m / (rho r) of

@@ -59,6 +59,8 @@ CASES = {
                              "Unknown pair_style axisph keyword: speed"),
     "pair keyword without value": (deck(pair="pair_style axisph hfac\n"), "hfac"),
     "negative eta": (deck(pair="pair_style axisph eta -1\n"), "eta must be >= 0"),
+    "ringarea below 1": (deck(pair="pair_style axisph ringarea 0.5\n"),
+                         "ringarea needs c >= 1 (0: off), got 0.5"),
     "zero spacing": (deck(fix="fix sph all axisph axisymmetric 0\n"), "spacing must be > 0"),
     "negative spacing": (deck(fix="fix sph all axisph planar -1e-6\n"), "spacing must be > 0"),
     "bad geometry": (deck(fix="fix sph all axisph spherical 0.4e-6\n"),

@@ -56,6 +56,7 @@ static constexpr double DEFAULT_ART_N = 4.0;
 static constexpr double DEFAULT_ALPHA_U = 0.1;
 // marks the artificial conductivity in the settings of a restart file
 static constexpr int RESTART_FLOW_TAG = -20261218;
+static constexpr int RESTART_RING_TAG = -20261225;
 // smallest eigenvalue ratio of the moment matrix the gradient correction keeps
 static constexpr double DEFAULT_QMIN = 0.2;
 // a particle whose own-body Shepard sum falls below this share of a full kernel is eroded
@@ -248,6 +249,11 @@ void PairAxisph::settings(int narg, char **arg)
       if (!create_sub_model(Slot::CONTACT_HEAT, default_rule))
         error->all(FLERR, "{}: unknown interface conductivity rule {} (use {})", COEFF,
                    default_rule, sub_model_keywords(Slot::CONTACT_HEAT));
+      iarg += 2;
+    } else if (key == "ringarea") {
+      ring_area = value(1);
+      if (!(ring_area == 0.0 || ring_area >= 1.0))
+        error->all(FLERR, "Pair style axisph: ringarea needs c >= 1 (0: off), got {}", word(1));
       iarg += 2;
     } else if (key == "loop") {
       const std::string name = word(1);
@@ -739,6 +745,8 @@ void PairAxisph::write_restart_settings(FILE *fp)
   // settings added later, each after its tag (files without it: what their runs had)
   fwrite(&RESTART_FLOW_TAG, sizeof(int), 1, fp);
   fwrite(&alpha_u, sizeof(double), 1, fp);
+  fwrite(&RESTART_RING_TAG, sizeof(int), 1, fp);
+  fwrite(&ring_area, sizeof(double), 1, fp);
 }
 
 void PairAxisph::read_restart_settings(FILE *fp)
@@ -758,6 +766,7 @@ void PairAxisph::read_restart_settings(FILE *fp)
   default_force = read.string();
   default_rule = read.string();
   alpha_u = read.tagged(RESTART_FLOW_TAG) ? read.value<double>() : 0.0;
+  ring_area = read.tagged(RESTART_RING_TAG) ? read.value<double>() : 0.0;
 }
 
 void PairAxisph::write_restart(FILE *fp)
@@ -961,6 +970,17 @@ void PairAxisph::kernel_sums()
     for (int k = 0; k < NACC; k++) wacc[i][k] = 0.0;
   }
   contact_pairs.clear();
+  // ringarea c: the weight A of a particle in the other bodies' overlap phi is D^2, or its
+  // area m / (rho0 r) in the (r, z) plane where that exceeds c D^2 (a ring converged on the
+  // axis to 1/c of its start radius): a function of the positions only
+  if (gated && ring_area > 0.0) {
+    const double d2 = spacing * spacing;
+    ref_area.resize(nall);
+    for (int i = 0; i < nall; i++) {
+      const double own = rmass[i] / (mat[type[i]].rho0 * (axisym ? x[i][0] : 1.0));
+      ref_area[i] = (own > ring_area * d2) ? own / ring_area : d2;
+    }
+  }
 
   // the pairs within the support, which all passes of the step use; a torn particle (its
   // matrix stretched below tear rho0, fix axisph torn erode; tear = 0: never) flies apart
@@ -1179,6 +1199,8 @@ void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of,
   const int *contact_i = contact[type[i]];
   const double *area = vol;
   const double *touched = GATE ? fix->contact_state() : nullptr;
+  const double *patch = (GATE && ring_area > 0.0) ? ref_area.data() : nullptr;
+  const double d2 = spacing * spacing;
   double *acc = wacc[0];
   const int nown = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   const double cutsq = kernel.cutsq;
@@ -1231,9 +1253,9 @@ void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of,
     acc[row + ACC_WBODY] += so * same * w;
     if (GATE) {
       spread += same * w * sj * touched[j];
-      phi += wother;
+      phi += patch ? wother * patch[j] : wother;
       acc[row + ACC_SPREAD] += so * same * w * ti;
-      acc[row + ACC_PHI] += own * wother * spacing * spacing;
+      acc[row + ACC_PHI] += own * wother * (patch ? patch[i] : d2);
     }
     if (MECH) {
       mrr += sj * t.m0;
@@ -1255,7 +1277,7 @@ void PairAxisph::weight_pairs(int i, int jnum, const int *jlist, double *fdr_of,
     }
   }
   const double out[NACC] = {w_all, w_own, mrr,  mzz,  mrz,  gzz,    grr, gzr,
-                            grz,   imrr,  imzz, imrz, igzz, igzr, spread, phi * spacing * spacing};
+                            grz,   imrr,  imzz, imrz, igzz, igzr, spread, patch ? phi : phi * d2};
   for (int k = 0; k < NACC; k++) sums[k] = out[k];
   ncontact = nother;
 }
@@ -1784,6 +1806,7 @@ void PairAxisph::penalty_pass()
   // kappa V psi of owned and ghost atoms (plus V c dpsi/dt with damping, not below 0); the
   // energy, frequency and damping heat of the owned ones
   const double area = spacing * spacing;
+  const double *patch = (ring_area > 0.0) ? ref_area.data() : nullptr;
   if (any_damping) {
     overlap_rates();
     damped.assign(nall, 0.0);
@@ -1812,11 +1835,13 @@ void PairAxisph::penalty_pass()
     const int i = c.i, j = c.j;
     const ContactPenalty *model = penalty[type[i]][type[j]];
     if (!model) continue;
-    const double weight = overlap[i] + overlap[j];
-    if (weight == 0.0) continue;
+    if (overlap[i] + overlap[j] == 0.0) continue;
     const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
-    // f_i = -D^2 (kappa_i V_i psi_i + kappa_j V_j psi_j) grad_i w_ij, grad_i w = fdr r_ij
-    const double fn = -area * weight * geometry[c.pair];
+    // f_i = -(kappa_i V_i psi_i A_j + kappa_j V_j psi_j A_i) grad_i w_ij, grad_i w = fdr r_ij,
+    // A = D^2 but for the converged rings of ringarea
+    const double weight = patch ? overlap[i] * patch[j] + overlap[j] * patch[i]
+                                : area * (overlap[i] + overlap[j]);
+    const double fn = -weight * geometry[c.pair];
     double fr = fn * dr, fz = fn * dz, heat = 0.0;
     if (model->friction() > 0.0) {
       const double r = sqrt(dr * dr + dz * dz), nr = dr / r, nz = dz / r;
@@ -1843,29 +1868,34 @@ void PairAxisph::penalty_pass()
       if (image.rsq < kernel.cutsq) {
         image_fdr = kernel.dwdr_over_r(sqrt(image.rsq));
         image_dr = image.dr;
-        const double fm = -area * weight * image_fdr;
+        const double fm = -weight * image_fdr;
         ir = fm * image_dr;
         iz = fm * dz;
       }
     }
-    si[SUM_PFR] += ir;
+    // a converged ring's area m / (c rho0 r) falls as it moves out: dA_i / dr_i = -A_i / r_i
+    // pushes it away from the axis by kappa_j V_j psi_j w_ij A_i / r_i (w with the image)
+    const double out_i = patch ? converged_push(i, j, patch[i]) : 0.0;
+    const double out_j = patch ? converged_push(j, i, patch[j]) : 0.0;
+    si[SUM_PFR] += ir + overlap[j] * out_i;
     si[SUM_PFZ] += iz;
     const bool to_j = newton_pair || j < nlocal;
     if (any_damping) {
       // the damping part of the same forces, for the heat of fix axisph
-      const double dw = damped[i] + damped[j];
-      const double dn = -area * dw * geometry[c.pair], dm = -area * dw * image_fdr;
+      const double dw = patch ? damped[i] * patch[j] + damped[j] * patch[i]
+                              : area * (damped[i] + damped[j]);
+      const double dn = -dw * geometry[c.pair], dm = -dw * image_fdr;
       const double dfr = dn * dr, dfz = dn * dz, dir = dm * image_dr, diz = dm * dz;
       double *di = &damp_force[2 * i], *dj = &damp_force[2 * j];
-      di[0] += dfr + dir;
+      di[0] += dfr + dir + damped[j] * out_i;
       di[1] += dfz + diz;
       if (to_j) {
-        dj[0] += dir - dfr;
+        dj[0] += dir - dfr + damped[i] * out_j;
         dj[1] -= dfz + diz;
       }
     }
     if (!to_j) continue;
-    sj[SUM_PFR] += ir - fr;
+    sj[SUM_PFR] += ir - fr + overlap[i] * out_j;
     sj[SUM_PFZ] -= fz + iz;
     sj[SUM_FRICTION] += 0.5 * heat / vol[j];
   }
@@ -1878,6 +1908,17 @@ void PairAxisph::penalty_pass()
    mirror images, for owned and ghost atoms
 ------------------------------------------------------------------------- */
 
+double PairAxisph::converged_push(int a, int b, double area_a) const
+{
+  if (!axisym || area_a <= spacing * spacing) return 0.0;
+  double **x = atom->x;
+  const double dr = x[a][0] - x[b][0], dz = x[a][1] - x[b][1];
+  double w = kernel.value(sqrt(dr * dr + dz * dz));
+  const MirrorImage image(x[a][0], x[b][0], dz);
+  if (image.rsq < kernel.cutsq) w += kernel.value(sqrt(image.rsq));
+  return w * area_a / x[a][0];
+}
+
 void PairAxisph::overlap_rates()
 {
   double **x = atom->x;
@@ -1885,6 +1926,7 @@ void PairAxisph::overlap_rates()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const double area = spacing * spacing;
+  const double *patch = (ring_area > 0.0) ? ref_area.data() : nullptr;
   psi_rate.assign(nall, 0.0);
   for (const ContactPair &c : contact_pairs) {
     const int i = c.i, j = c.j;
@@ -1899,8 +1941,14 @@ void PairAxisph::overlap_rates()
         rate += kernel.dwdr_over_r(sqrt(image.rsq)) *
             (image.dr * (v[i][0] + v[j][0]) + dz * dvz);
     }
-    psi_rate[i] += area * rate;
-    if (newton_pair || j < nlocal) psi_rate[j] += area * rate;
+    // with ringarea the converged rings' areas change as -A v_r / r as well
+    const double ai = patch ? patch[i] : area, aj = patch ? patch[j] : area;
+    psi_rate[i] += aj * rate;
+    if (patch && aj > area) psi_rate[i] -= converged_push(j, i, aj) * v[j][0];
+    if (newton_pair || j < nlocal) {
+      psi_rate[j] += ai * rate;
+      if (patch && ai > area) psi_rate[j] -= converged_push(i, j, ai) * v[i][0];
+    }
   }
   if (newton_pair) halo.reverse(psi_rate.data());
   halo.forward(psi_rate.data());

@@ -64,6 +64,7 @@ class PairAxisph : public Pair {
   std::shared_ptr<Axisph::Viscosity> viscosity;
   double art_eps, art_n;    // artificial stress factor and exponent (0: none)
   double alpha_u;           // artificial conductivity (0: none)
+  double ring_area = 0.0;   // ringarea c: areas above c D^2 count in the overlap (0: none)
   double corr_qmin;         // smallest eigenvalue ratio of M kept by the gradient correction
   double erode;             // own-body Shepard sum below which a particle is eroded
   int vector_loops;         // 0 = every pair one by one (keyword loop scalar)
@@ -118,6 +119,7 @@ class PairAxisph : public Pair {
     bigint pair;
   };
   std::vector<ContactPair> contact_pairs;
+  std::vector<double> ref_area;    // each particle's weight in the overlap phi (ringarea)
   std::vector<double> psi_rate;    // d psi / dt of the damped penalty contact
   std::vector<double> damped;      // its damping part V c dpsi/dt of kappa V psi
   std::vector<double> damp_force;  // the damping part of the contact force (r, z)
@@ -170,6 +172,8 @@ class PairAxisph : public Pair {
   void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
                        const double *fn_of);
   void finish_forces();
+  // w_ab A_a / r_a (w with b's image) of a converged ring a (ringarea), else 0
+  double converged_push(int a, int b, double area_a) const;
 };
 
 }    // namespace LAMMPS_NS
