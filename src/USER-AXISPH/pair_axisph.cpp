@@ -970,9 +970,10 @@ void PairAxisph::kernel_sums()
     for (int k = 0; k < NACC; k++) wacc[i][k] = 0.0;
   }
   contact_pairs.clear();
-  // ringarea c: the weight A of a particle in the other bodies' overlap phi is D^2, or its
-  // area m / (rho0 r) in the (r, z) plane where that exceeds c D^2 (a ring converged on the
-  // axis to 1/c of its start radius): a function of the positions only
+  // ringarea c: the weight A of a particle in the other bodies' overlap phi is D^2, or
+  // m / (c rho0 r) (its area in the (r, z) plane at rho0, over c) where that exceeds D^2 (a
+  // ring converged on the axis to less than 1/c of its start radius): A depends on the
+  // positions only and is continuous
   if (gated && ring_area > 0.0) {
     const double d2 = spacing * spacing;
     ref_area.resize(nall);
