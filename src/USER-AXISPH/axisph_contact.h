@@ -89,7 +89,9 @@ class ContactStress : public ContactForce {
 // overlap rate: kappa_a psi_a becomes kappa_a psi_a + c_a dpsi_a/dt (not below 0, no
 // adhesion), c_a = 2 zeta sqrt(kappa_a rho0_a) / phi', the share zeta of the critical
 // damping of a particle on its contact layer; particle a dissipates V_a c_a (dpsi_a/dt)^2
-// (of the clamped force, never negative), which is its heat.
+// (of the clamped force, never negative), which is its heat. With pair_style axisph
+// ringarea the weight D^2 of a ring converged on the axis becomes its own A_b (pair_axisph.cpp,
+// kernel_sums and penalty_pass).
 class ContactPenalty : public ContactForce {
  public:
   const char *keyword() const override { return "penalty"; }

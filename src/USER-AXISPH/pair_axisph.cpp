@@ -1904,9 +1904,9 @@ void PairAxisph::penalty_pass()
 }
 
 /* ----------------------------------------------------------------------
-   the rate dpsi/dt = dphi/dt of each particle's overlap with the other
-   bodies, phi = D^2 sum_b w_ab over the pairs of different bodies and their
-   mirror images, for owned and ghost atoms
+   ringarea: w_ab A_a / r_a of a converged ring a (A_a > D^2), with w_ab the
+   kernel of b and of b's mirror image; minus dA_a/dr_a w_ab, the part of the
+   gradient of phi_b that comes from the area of a
 ------------------------------------------------------------------------- */
 
 double PairAxisph::converged_push(int a, int b, double area_a) const
@@ -1919,6 +1919,13 @@ double PairAxisph::converged_push(int a, int b, double area_a) const
   if (image.rsq < kernel.cutsq) w += kernel.value(sqrt(image.rsq));
   return w * area_a / x[a][0];
 }
+
+/* ----------------------------------------------------------------------
+   the rate dpsi/dt = dphi/dt of each particle's overlap with the other
+   bodies, phi_a = sum_b A_b w_ab over the pairs of different bodies and their
+   mirror images (A_b = D^2, or with ringarea that of a converged ring, which
+   changes as -A_b v_r,b / r_b), for owned and ghost atoms
+------------------------------------------------------------------------- */
 
 void PairAxisph::overlap_rates()
 {
@@ -2177,7 +2184,8 @@ void PairAxisph::finish_forces()
 double PairAxisph::memory_usage()
 {
   const double per_atom = 1.0 + NWORK + NSHEP + (mech_flag ? 1.0 + 3.0 + NPD : 0.0);
-  const double damping_arrays = psi_rate.capacity() + damped.capacity() + damp_force.capacity();
+  const double damping_arrays = psi_rate.capacity() + damped.capacity() + damp_force.capacity() +
+      ref_area.capacity();
   return (per_atom * nmax + (double) (geometry.capacity() + art_factor.capacity()) +
           damping_arrays) * sizeof(double) +
       (double) contact_pairs.capacity() * sizeof(ContactPair) + packed.memory_usage();

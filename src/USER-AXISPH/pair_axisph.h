@@ -64,7 +64,7 @@ class PairAxisph : public Pair {
   std::shared_ptr<Axisph::Viscosity> viscosity;
   double art_eps, art_n;    // artificial stress factor and exponent (0: none)
   double alpha_u;           // artificial conductivity (0: none)
-  double ring_area = 0.0;   // ringarea c: areas above c D^2 count in the overlap (0: none)
+  double ring_area = 0.0;   // ringarea c: weights m / (c rho0 r) above D^2 in phi (0: none)
   double corr_qmin;         // smallest eigenvalue ratio of M kept by the gradient correction
   double erode;             // own-body Shepard sum below which a particle is eroded
   int vector_loops;         // 0 = every pair one by one (keyword loop scalar)
