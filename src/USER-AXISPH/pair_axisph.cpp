@@ -1808,6 +1808,11 @@ void PairAxisph::penalty_pass()
   // energy, frequency and damping heat of the owned ones
   const double area = spacing * spacing;
   const double *patch = (ring_area > 0.0) ? ref_area.data() : nullptr;
+  // kappa_i V_i psi_i A_j + kappa_j V_j psi_j A_i of the values o of the pair (A = D^2
+  // without ringarea)
+  auto pair_weight = [&](const double *o, int i, int j) {
+    return patch ? o[i] * patch[j] + o[j] * patch[i] : area * (o[i] + o[j]);
+  };
   if (any_damping) {
     overlap_rates();
     damped.assign(nall, 0.0);
@@ -1840,8 +1845,7 @@ void PairAxisph::penalty_pass()
     const double dr = x[i][0] - x[j][0], dz = x[i][1] - x[j][1];
     // f_i = -(kappa_i V_i psi_i A_j + kappa_j V_j psi_j A_i) grad_i w_ij, grad_i w = fdr r_ij,
     // A = D^2 but for the converged rings of ringarea
-    const double weight = patch ? overlap[i] * patch[j] + overlap[j] * patch[i]
-                                : area * (overlap[i] + overlap[j]);
+    const double weight = pair_weight(overlap, i, j);
     const double fn = -weight * geometry[c.pair];
     double fr = fn * dr, fz = fn * dz, heat = 0.0;
     if (model->friction() > 0.0) {
@@ -1876,15 +1880,18 @@ void PairAxisph::penalty_pass()
     }
     // a converged ring's area m / (c rho0 r) falls as it moves out: dA_i / dr_i = -A_i / r_i
     // pushes it away from the axis by kappa_j V_j psi_j w_ij A_i / r_i (w with the image)
-    const double out_i = patch ? converged_push(i, j, patch[i]) : 0.0;
-    const double out_j = patch ? converged_push(j, i, patch[j]) : 0.0;
+    double out_i = 0.0, out_j = 0.0;
+    if (axisym && patch && (patch[i] > area || patch[j] > area)) {
+      const double w = overlap_kernel(i, j);
+      if (patch[i] > area) out_i = w * patch[i] / x[i][0];
+      if (patch[j] > area) out_j = w * patch[j] / x[j][0];
+    }
     si[SUM_PFR] += ir + overlap[j] * out_i;
     si[SUM_PFZ] += iz;
     const bool to_j = newton_pair || j < nlocal;
     if (any_damping) {
       // the damping part of the same forces, for the heat of fix axisph
-      const double dw = patch ? damped[i] * patch[j] + damped[j] * patch[i]
-                              : area * (damped[i] + damped[j]);
+      const double dw = pair_weight(damped.data(), i, j);
       const double dn = -dw * geometry[c.pair], dm = -dw * image_fdr;
       const double dfr = dn * dr, dfz = dn * dz, dir = dm * image_dr, diz = dm * dz;
       double *di = &damp_force[2 * i], *dj = &damp_force[2 * j];
@@ -1904,20 +1911,19 @@ void PairAxisph::penalty_pass()
 }
 
 /* ----------------------------------------------------------------------
-   ringarea: w_ab A_a / r_a of a converged ring a (A_a > D^2), with w_ab the
-   kernel of b and of b's mirror image; minus dA_a/dr_a w_ab, the part of the
-   gradient of phi_b that comes from the area of a
+   the kernel of a pair in the overlap phi, w_ab plus that of b's mirror image
+   (axisymmetric mode): with ringarea, w_ab A_a / r_a = -w_ab dA_a/dr_a is the
+   part of the gradient of phi_b that comes from the area of a converged ring a
 ------------------------------------------------------------------------- */
 
-double PairAxisph::converged_push(int a, int b, double area_a) const
+double PairAxisph::overlap_kernel(int a, int b) const
 {
-  if (!axisym || area_a <= spacing * spacing) return 0.0;
   double **x = atom->x;
   const double dr = x[a][0] - x[b][0], dz = x[a][1] - x[b][1];
   double w = kernel.value(sqrt(dr * dr + dz * dz));
   const MirrorImage image(x[a][0], x[b][0], dz);
   if (image.rsq < kernel.cutsq) w += kernel.value(sqrt(image.rsq));
-  return w * area_a / x[a][0];
+  return w;
 }
 
 /* ----------------------------------------------------------------------
@@ -1951,11 +1957,12 @@ void PairAxisph::overlap_rates()
     }
     // with ringarea the converged rings' areas change as -A v_r / r as well
     const double ai = patch ? patch[i] : area, aj = patch ? patch[j] : area;
+    const double w = (axisym && patch && (ai > area || aj > area)) ? overlap_kernel(i, j) : 0.0;
     psi_rate[i] += aj * rate;
-    if (patch && aj > area) psi_rate[i] -= converged_push(j, i, aj) * v[j][0];
+    if (aj > area) psi_rate[i] -= w * aj / x[j][0] * v[j][0];
     if (newton_pair || j < nlocal) {
       psi_rate[j] += ai * rate;
-      if (patch && ai > area) psi_rate[j] -= converged_push(i, j, ai) * v[i][0];
+      if (ai > area) psi_rate[j] -= w * ai / x[i][0] * v[i][0];
     }
   }
   if (newton_pair) halo.reverse(psi_rate.data());

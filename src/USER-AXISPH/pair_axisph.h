@@ -172,8 +172,8 @@ class PairAxisph : public Pair {
   void own_body_forces(int i, int jnum, const int *jlist, const double *fdr_of,
                        const double *fn_of);
   void finish_forces();
-  // w_ab A_a / r_a (w with b's image) of a converged ring a (ringarea), else 0
-  double converged_push(int a, int b, double area_a) const;
+  // w_ab plus the kernel of b's mirror image, the weight of a pair in phi (axisymmetric)
+  double overlap_kernel(int a, int b) const;
 };
 
 }    // namespace LAMMPS_NS
